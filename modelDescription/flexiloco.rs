@@ -129,6 +129,7 @@ pub mod vr {
     /// Boolean.
     pub const PADS_ENABLED: u32 = 0;
     pub const RAILS_RAMP: u32 = 1;
+    pub const SOLVER_INTERPOLATE: u32 = 2;
     /// String.
     pub const PAD_TABLE: u32 = 0;
 }
@@ -299,6 +300,9 @@ pub fn variables() -> Vec<Variable> {
         Variable::boolean("rails.ramp", vr::RAILS_RAMP)
             .parameter(Variability::Fixed, Start::Boolean(false))
             .describe("rail inputs given without derivatives: false = held over the communication step; true = moved linearly from the last communication point's values to the new ones (first-order hold, one step late, with a consistent rail velocity)"),
+        Variable::boolean("solver.interpolate", vr::SOLVER_INTERPOLATE)
+            .parameter(Variability::Fixed, Start::Boolean(true))
+            .describe("true: while the inputs stay unchanged the sub-steps run on past communication points and the state there is interpolated (cubic Hermite of the step across it); a changed input makes the step end on the next communication point. false: every communication point is a sub-step's end"),
         Variable::string("pad.table", vr::PAD_TABLE)
             .parameter(Variability::Fixed, Start::String(""))
             .describe("k_Δ table: empty = physics (eq. 3), else a file in resources/ or an absolute path"),

@@ -15,20 +15,23 @@ static GLOBAL: Counting = Counting;
 
 #[test]
 fn advance_to_allocates_nothing() {
-    for method in [
-        Method::DormandPrince54,
-        Method::BogackiShampine32,
-        Method::Ros34Pw2,
+    for (method, interpolate) in [
+        (Method::DormandPrince54, false),
+        (Method::BogackiShampine32, false),
+        (Method::Ros34Pw2, false),
+        (Method::Ros34Pw2, true),
     ] {
         let o = SolverOptions {
             method,
+            interpolate,
             ..SolverOptions::default()
         };
         let mut ig = Integrator::new(Chain::new(), 0.0, &Chain::initial_state(), o).unwrap();
         let before = allocations();
         // Through the curve's entry transition, including the starting-step choice, many
         // rejected and accepted steps and the FSAL refresh after system_mut (Rosenbrock-W:
-        // Jacobians, factorisations and solves).
+        // Jacobians, factorisations and solves; with interpolation the steps past targets
+        // and the return to the reported point on system_mut).
         let mut steps = 0;
         for k in 1..=20 {
             let st = ig.advance_to(0.1 * f64::from(k)).unwrap();

@@ -11,6 +11,10 @@ use super::rosenbrock::{Transformed, STAGES};
 use super::tableau::Tableau;
 use super::{OdeSystem, RhsError, SolveError};
 
+mod dense;
+#[cfg(test)]
+pub(crate) use dense::hermite_weights;
+use dense::Previous;
 mod rosenbrock;
 use rosenbrock::Linear;
 mod state;
@@ -73,6 +77,16 @@ pub struct SolverState {
     /// Rosenbrock-W: the step \[s\] the iteration matrix was factorised with from `jacobian`;
     /// 0 when it is not factorised.
     pub jacobian_step: f64,
+    /// The time reported \[s\], `≤ t`: below `t` when the last step went past the target of
+    /// an `advance_to` ([`SolverOptions::interpolate`]).
+    pub output_time: f64,
+    /// Start \[s\] of the accepted step that ended at `t`.
+    pub previous_time: f64,
+    /// State and derivative at `previous_time`, one after the other (`2·dim` numbers); empty
+    /// when not kept.
+    pub previous: Vec<f64>,
+    /// Whether the system was changed since the last `advance_to`.
+    pub system_changed: bool,
 }
 
 /// The method's coefficients (one per integrator, copied into each Rosenbrock attempt: the
@@ -111,6 +125,15 @@ pub struct Integrator<S: OdeSystem> {
     last_rejected: bool,
     stats: Stats,
     linear: Linear,
+    /// The time reported \[s\]: `t` unless the last step went past the target of an
+    /// `advance_to` ([`SolverOptions::interpolate`]); then `y_out` holds the state there.
+    t_out: f64,
+    y_out: Vec<f64>,
+    /// The accepted step that ended at `t` (for the interpolation).
+    prev: Previous,
+    /// Whether the system was changed since the last `advance_to` (then the next call lands
+    /// on its target: the inputs are taken to keep changing).
+    touched: bool,
 }
 
 /// Result of one attempted step.
@@ -176,19 +199,28 @@ impl<S: OdeSystem> Integrator<S> {
             last_rejected: false,
             stats: Stats::default(),
             linear,
+            t_out: 0.0,
+            y_out: vec![0.0; dim],
+            prev: Previous::new(dim),
+            touched: false,
         };
         me.set_state(t0, y0)?;
         Ok(me)
     }
 
-    /// Current time \[s\] (the last successful time after an error).
+    /// Current time \[s\] (the last successful time after an error): the target of the last
+    /// `advance_to`, also when the integrator's own step went past it.
     pub fn t(&self) -> f64 {
-        self.t
+        self.t_out
     }
 
-    /// Current state.
+    /// Current state (at [`Integrator::t`]; interpolated when the last step went past it).
     pub fn y(&self) -> &[f64] {
-        &self.y
+        if self.ahead() {
+            &self.y_out
+        } else {
+            &self.y
+        }
     }
 
     /// Next step proposal \[s\] (0 before the first step).
@@ -213,8 +245,12 @@ impl<S: OdeSystem> Integrator<S> {
 
     /// The system, mutably (e.g. to set inputs). Marks the cached derivative stale, so the next
     /// step re-evaluates `f(t, y)` (a Rosenbrock-W Jacobian is kept: the method keeps its
-    /// order with an approximate one).
+    /// order with an approximate one). An integrator whose last step went past `t()` first
+    /// goes back to `(t(), y())`: the change takes effect at `t()`, and the next
+    /// `advance_to` lands on its target.
     pub fn system_mut(&mut self) -> &mut S {
+        self.rewind();
+        self.touched = true;
         self.derivative_valid = false;
         self.last_eval_current = false;
         &mut self.system
@@ -239,10 +275,9 @@ impl<S: OdeSystem> Integrator<S> {
                 got: out.len(),
             });
         }
-        let t = self.t;
-        self.system
-            .rhs(t, &self.y, out)
-            .map_err(|e| system_error(t, e))?;
+        let t = self.t_out;
+        let y = if self.ahead() { &self.y_out } else { &self.y };
+        self.system.rhs(t, y, out).map_err(|e| system_error(t, e))?;
         self.last_eval_current = true;
         Ok(())
     }
@@ -266,7 +301,9 @@ impl<S: OdeSystem> Integrator<S> {
             return Err(SolveError::NonFiniteInput { index });
         }
         self.t = t;
+        self.t_out = t;
         self.y.copy_from_slice(y);
+        self.prev.valid = false;
         self.derivative_valid = false;
         self.last_eval_current = false;
         self.linear.invalidate();

@@ -83,6 +83,10 @@ pub struct SolverOptions {
     /// evaluated again, ≥ 1 (it is also evaluated again after a rejected step that used an
     /// older one).
     pub jacobian_max_age: u64,
+    /// Dense output: while the system is left unchanged between calls, `advance_to` does not
+    /// shorten its steps to land on each target; the state there is interpolated (cubic
+    /// Hermite, [`super::Integrator::y`]). A changed system lands on the next target exactly.
+    pub interpolate: bool,
 }
 
 impl Default for SolverOptions {
@@ -97,6 +101,7 @@ impl Default for SolverOptions {
             fixed_step: None,
             max_steps: 10_000_000,
             jacobian_max_age: 200,
+            interpolate: false,
         }
     }
 }

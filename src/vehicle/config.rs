@@ -105,6 +105,7 @@ impl Default for VehicleConfig {
                 method: Method::Ros34Pw2,
                 rel_tolerance: 1e-3,
                 abs_tolerance: 1e-5,
+                interpolate: true,
                 ..SolverOptions::default()
             },
             speed: 60.0 / 3.6,

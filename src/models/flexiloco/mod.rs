@@ -86,6 +86,7 @@ pub fn config(values: &Values) -> Result<VehicleConfig, String> {
         3 => Method::DormandPrince54,
         _ => Method::Ros34Pw2,
     };
+    cfg.solver.interpolate = values.boolean[vr::SOLVER_INTERPOLATE as usize];
     cfg.speed = r(vr::V);
     Ok(cfg)
 }

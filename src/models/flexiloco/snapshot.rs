@@ -3,9 +3,11 @@
 //! Layout: time, step proposal, previous error norm, last-rejected flag, derivative-valid
 //! flag, accepted / rejected steps and right-hand-side evaluations (integers below 2^53,
 //! exact as f64), speed, distance reference and its time, four torques, eight lateral and
-//! eight vertical rail displacements, then the state vector and its derivative; last the
-//! Rosenbrock-W data: Jacobian evaluations, factorisations, Jacobian age, factorisation step,
-//! then the Jacobian (`states²` numbers, or none).
+//! eight vertical rail displacements, then the state vector and its derivative; the
+//! Rosenbrock-W counters: Jacobian evaluations, factorisations, Jacobian age, factorisation
+//! step; the dense output: output time, previous step's start, system-changed flag,
+//! previous-step flag, then the previous step's state and derivative (`2·states` numbers,
+//! zeros when the flag is 0); last the Jacobian (`states²` numbers, or none).
 
 use crate::solver::{SolverState, Stats};
 use crate::track::{RailDisplacements, WHEELSETS};
@@ -13,8 +15,10 @@ use crate::vehicle::{Inputs, Snapshot};
 
 /// Numbers before the state vector.
 const HEADER: usize = 11 + WHEELSETS + 4 * WHEELSETS;
-/// Numbers between the derivative and the Jacobian.
+/// Rosenbrock-W numbers after the derivative.
 const LINEAR: usize = 4;
+/// Dense-output numbers before the previous step's vectors.
+const DENSE: usize = 4;
 
 /// Writes `s` into `out` (cleared first; no allocation once `out` has grown to size).
 pub fn flatten(s: &Snapshot, out: &mut Vec<f64>) {
@@ -44,13 +48,22 @@ pub fn flatten(s: &Snapshot, out: &mut Vec<f64>) {
         sv.stats.factorizations as f64,
         sv.jacobian_age as f64,
         sv.jacobian_step,
+        sv.output_time,
+        sv.previous_time,
+        f64::from(u8::from(sv.system_changed)),
+        f64::from(u8::from(!sv.previous.is_empty())),
     ]);
+    if sv.previous.is_empty() {
+        out.resize(out.len() + 2 * sv.y.len(), 0.0);
+    } else {
+        out.extend_from_slice(&sv.previous);
+    }
     out.extend_from_slice(&sv.jacobian);
 }
 
 /// Reads what [`flatten`] wrote for a model of `states` states; the error says what is wrong.
 pub fn unflatten(x: &[f64], states: usize) -> Result<Snapshot, String> {
-    let want = HEADER + 2 * states + LINEAR;
+    let want = HEADER + 4 * states + LINEAR + DENSE;
     if x.len() != want && x.len() != want + states * states {
         return Err(format!(
             "the FMU state holds {} numbers, the locomotive needs {want} (or {} with a Jacobian)",
@@ -59,6 +72,7 @@ pub fn unflatten(x: &[f64], states: usize) -> Result<Snapshot, String> {
         ));
     }
     let lin = HEADER + 2 * states;
+    let dense = lin + LINEAR;
     let flag = |i: usize, what: &str| match x[i] {
         0.0 => Ok(false),
         1.0 => Ok(true),
@@ -71,6 +85,11 @@ pub fn unflatten(x: &[f64], states: usize) -> Result<Snapshot, String> {
         } else {
             Err(format!("FMU state: {what} = {v} is not a count"))
         }
+    };
+    let previous = if flag(dense + 3, "previous-step")? {
+        x[dense + DENSE..want].to_vec()
+    } else {
+        Vec::new()
     };
     let wheels = |at: usize| -> [[f64; 2]; WHEELSETS] {
         core::array::from_fn(|i| [x[at + 2 * i], x[at + 2 * i + 1]])
@@ -97,6 +116,10 @@ pub fn unflatten(x: &[f64], states: usize) -> Result<Snapshot, String> {
             jacobian: x[want..].to_vec(),
             jacobian_age: count(lin + 2, "Jacobian age")?,
             jacobian_step: x[lin + 3],
+            output_time: x[dense],
+            previous_time: x[dense + 1],
+            previous,
+            system_changed: flag(dense + 2, "system-changed")?,
         },
         inputs: Inputs {
             v: x[8],
@@ -135,6 +158,10 @@ mod tests {
                 jacobian: ramp(0.5).repeat(states),
                 jacobian_age: 4,
                 jacobian_step: 1e-3,
+                output_time: 1.2,
+                previous_time: 1.1,
+                previous: ramp(0.7).repeat(2),
+                system_changed: true,
             },
             inputs: Inputs {
                 v: 20.0,
@@ -151,7 +178,15 @@ mod tests {
         let s = sample(7);
         let mut flat = Vec::new();
         flatten(&s, &mut flat);
-        assert_eq!(flat.len(), HEADER + 14 + LINEAR + 49);
+        assert_eq!(flat.len(), HEADER + 14 + LINEAR + DENSE + 14 + 49);
+        assert_eq!(unflatten(&flat, 7).unwrap(), s);
+        // Without a previous step (or Jacobian) the same numbers come back too.
+        let mut s = s;
+        s.solver.previous.clear();
+        s.solver.jacobian.clear();
+        s.solver.output_time = s.solver.t;
+        flatten(&s, &mut flat);
+        assert_eq!(flat.len(), HEADER + 14 + LINEAR + DENSE + 14);
         assert_eq!(unflatten(&flat, 7).unwrap(), s);
     }
 
@@ -166,6 +201,9 @@ mod tests {
         let mut bad = flat.clone();
         bad[5] = -1.0;
         assert!(unflatten(&bad, 3).unwrap_err().contains("accepted steps"));
+        let mut bad = flat.clone();
+        bad[HEADER + 6 + LINEAR + 2] = 2.0;
+        assert!(unflatten(&bad, 3).unwrap_err().contains("system-changed"));
         let mut bad = flat;
         bad[11 + WHEELSETS] = f64::NAN;
         assert!(unflatten(&bad, 3).is_err());

@@ -23,6 +23,14 @@ impl<S: OdeSystem> Integrator<S> {
             },
             jacobian_age: lin.age,
             jacobian_step: lin.h_w,
+            output_time: self.t_out,
+            previous_time: self.prev.t,
+            previous: if self.prev.valid {
+                [self.prev.y.as_slice(), &self.prev.f].concat()
+            } else {
+                Vec::new()
+            },
+            system_changed: self.touched,
         }
     }
 
@@ -70,6 +78,29 @@ impl<S: OdeSystem> Integrator<S> {
                 "0, or finite and > 0 s with a saved Jacobian",
             ));
         }
+        if !s.previous.is_empty() && s.previous.len() != 2 * self.dim {
+            return Err(SolveError::DimensionMismatch {
+                what: "saved previous step (state and derivative)",
+                expected: 2 * self.dim,
+                got: s.previous.len(),
+            });
+        }
+        if let Some(index) = s.previous.iter().position(|v| !v.is_finite()) {
+            return Err(SolveError::NonFiniteInput { index });
+        }
+        if s.output_time != s.t {
+            let interpolable = !s.previous.is_empty()
+                && s.derivative_valid
+                && s.previous_time < s.output_time
+                && s.output_time < s.t;
+            if !interpolable {
+                return Err(invalid(
+                    "saved output time",
+                    s.output_time,
+                    "the saved time, or inside the saved previous step",
+                ));
+            }
+        }
         if s.derivative_valid {
             if let Some(index) = s.derivative.iter().position(|v| !v.is_finite()) {
                 return Err(SolveError::NonFiniteInput { index });
@@ -105,6 +136,16 @@ impl<S: OdeSystem> Integrator<S> {
         }
         lin.age = s.jacobian_age;
         lin.h_w = s.jacobian_step;
+        self.prev.valid = !s.previous.is_empty();
+        if self.prev.valid {
+            self.prev.t = s.previous_time;
+            self.prev.y.copy_from_slice(&s.previous[..self.dim]);
+            self.prev.f.copy_from_slice(&s.previous[self.dim..]);
+        }
+        if s.output_time < s.t {
+            self.interpolate_to(s.output_time);
+        }
+        self.touched = s.system_changed;
         apply(&mut self.system);
         Ok(())
     }

@@ -10,23 +10,61 @@ const SAFETY: f64 = 0.9;
 /// Rosenbrock-W: a remaining interval shorter than this many step proposals is divided into
 /// equal steps.
 const EQUALISE: f64 = 8.0;
+/// Rosenbrock-W: a second rejection in a row renews a Jacobian older than this many accepted
+/// steps. Over the vehicle's curve entry (FMU default experiment, 10 ms communication steps)
+/// renewing at any age spent 42 Jacobians (40 % of all evaluations) on rejections caused by
+/// the contact geometry's jumps, 21 with this threshold at the same step count; 100 or never
+/// gave more steps than the Jacobians saved.
+const REFRESH_AGE: u64 = 50;
 /// Step factor after the system asked for a smaller step.
 const RETRY_SHRINK: f64 = 0.25;
 
 impl<S: OdeSystem> Integrator<S> {
-    /// Integrates from `t()` to exactly `t_end` \[s\] (≥ `t()`), returning the work of this
-    /// call. On an error the integrator stays at the last accepted step.
+    /// Integrates from `t()` to `t_end` \[s\] (≥ `t()`), returning the work of this call. The
+    /// steps land on `t_end` exactly, unless [`SolverOptions::interpolate`] is set and the
+    /// system was not changed since the last call: then they go their own length and the
+    /// state at `t_end` is interpolated from the step that passed it (see [`super::dense`]).
+    /// On an error the integrator stays at the last accepted step.
+    ///
+    /// [`SolverOptions::interpolate`]: crate::solver::SolverOptions::interpolate
     pub fn advance_to(&mut self, t_end: f64) -> Result<Stats, SolveError<S::Failure>> {
-        if !(t_end.is_finite() && t_end >= self.t) {
+        if !(t_end.is_finite() && t_end >= self.t_out) {
             return Err(SolveError::InvalidTime {
-                t: self.t,
+                t: self.t_out,
                 requested: t_end,
             });
         }
-        let before = self.stats;
-        if t_end == self.t {
+        if t_end == self.t_out {
             return Ok(Stats::default());
         }
+        let dense =
+            self.options.interpolate && !self.touched && self.options.fixed_step.is_none();
+        self.touched = false;
+        if dense && t_end <= self.t {
+            self.interpolate_to(t_end);
+            return Ok(Stats::default());
+        }
+        let before = self.stats;
+        let result = self.step_to(t_end, dense);
+        if result.is_err() || !self.ahead_of(t_end) {
+            self.t_out = self.t;
+        }
+        result.map(|()| self.stats.since(&before))
+    }
+
+    /// Whether the integrator has stepped past `t_end` and reports the state there.
+    fn ahead_of(&mut self, t_end: f64) -> bool {
+        if self.t > t_end {
+            self.interpolate_to(t_end);
+            true
+        } else {
+            false
+        }
+    }
+
+    /// Steps until `t ≥ t_end`: landing on `t_end` exactly, or with `dense` in the steps'
+    /// own length (a step across `t_end` that fails is retried landing on it).
+    fn step_to(&mut self, t_end: f64, mut dense: bool) -> Result<(), SolveError<S::Failure>> {
         self.ensure_derivative()?;
         if let Some(h) = self.options.fixed_step {
             self.h = h;
@@ -44,9 +82,10 @@ impl<S: OdeSystem> Integrator<S> {
             steps += 1;
             // Take the rest when it is at most 1 % longer than the proposal (no sliver steps).
             let remaining = t_end - self.t;
-            let last = remaining <= 1.01 * self.h;
+            let last = !dense && remaining <= 1.01 * self.h;
             let h = match self.scheme {
                 _ if last => remaining,
+                _ if dense => self.h,
                 // Rosenbrock-W: equal steps to the target, so that consecutive calls with the
                 // same interval reuse one factorisation instead of alternating between the
                 // proposal and a shorter remainder.
@@ -58,8 +97,17 @@ impl<S: OdeSystem> Integrator<S> {
                 _ => self.h,
             };
             let attempt = match self.scheme {
-                Scheme::Explicit(_) => self.attempt(h)?,
-                Scheme::Rosenbrock(_) => self.attempt_rosenbrock(h)?,
+                Scheme::Explicit(_) => self.attempt(h),
+                Scheme::Rosenbrock(_) => self.attempt_rosenbrock(h),
+            };
+            let attempt = match attempt {
+                // Beyond the target the system may fail where the target itself is fine
+                // (e.g. the end of the track): land on it instead.
+                Err(_) if dense && self.t + h > t_end => {
+                    dense = false;
+                    continue;
+                }
+                a => a?,
             };
             let err = match attempt {
                 Attempt::Done(err) => err,
@@ -81,13 +129,14 @@ impl<S: OdeSystem> Integrator<S> {
                 self.reject(factor * h)?;
             }
         }
-        Ok(self.stats.since(&before))
+        Ok(())
     }
 
     fn accept(&mut self, h: f64, err: f64, last: bool, t_end: f64) {
         let d = self.dim;
         let s = self.fsal_slot;
         self.stats.accepted += 1;
+        self.keep_previous();
         self.t = if last { t_end } else { self.t + h };
         std::mem::swap(&mut self.y, &mut self.y_new);
         self.k.copy_within(s * d..(s + 1) * d, 0); // first same as last
@@ -120,10 +169,11 @@ impl<S: OdeSystem> Integrator<S> {
     /// Records a rejection and sets the smaller step, or reports underflow.
     fn reject(&mut self, h_new: f64) -> Result<(), SolveError<S::Failure>> {
         self.stats.rejected += 1;
-        if self.last_rejected && self.linear.age > 0 {
+        if self.last_rejected && self.linear.age > REFRESH_AGE {
             // A second rejection in a row: an outdated Jacobian may be why, evaluate it
             // afresh at (t, y). (A single rejection is mostly an event in the solution, e.g.
-            // a contact or a stop closing, which a new Jacobian does not help.)
+            // a contact or a stop closing, which a new Jacobian does not help; nor does it
+            // when the Jacobian is recent.)
             self.linear.invalidate();
         }
         self.last_rejected = true;

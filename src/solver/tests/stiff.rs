@@ -166,22 +166,27 @@ impl OdeSystem for StiffMass {
 
 #[test]
 fn second_order_structure_gives_the_dense_answer() {
-    let run = |declared: bool| {
-        let o = opts(Method::Ros34Pw2, 1e-8);
+    let run = |declared: bool, fixed_step: Option<f64>| {
+        let o = SolverOptions {
+            fixed_step,
+            ..opts(Method::Ros34Pw2, 1e-8)
+        };
         let mut ig = Integrator::new(StiffMass { declared }, 0.0, &[0.0, 0.0], o).unwrap();
         ig.advance_to(3.0).unwrap();
         ig.y()[0]
     };
-    let (dense, reduced) = (run(false), run(true));
+    let (dense, reduced) = (run(false, None), run(true, None));
     // Quasi-static response once the transient (e^(−1000 t)) has died, from
     // x = (sin t − c·x' − x'')/k iterated: x ≈ sin t/k − c·cos t/k² + (c²/k³ − 1/k²)·sin t
     // (next terms of order c³/k⁴ = 1e-14).
     let (t, k, c): (f64, f64, f64) = (3.0, 1e6, 2e3);
     let expected =
         t.sin() / k - c * t.cos() / (k * k) + (c * c / (k * k * k) - 1.0 / (k * k)) * t.sin();
-    assert!(
-        (dense - expected).abs() < 1e-11,
-        "{dense:e} vs {expected:e}"
-    );
-    assert!((reduced - dense).abs() < 1e-15, "{reduced:e} vs {dense:e}");
+    for x in [dense, reduced] {
+        assert!((x - expected).abs() < 1e-11, "{x:e} vs {expected:e}");
+    }
+    // With error control, rounding may flip an accept / reject decision and so the path;
+    // on the same steps the two solves agree to rounding.
+    let (dense, reduced) = (run(false, Some(1e-3)), run(true, Some(1e-3)));
+    assert!((reduced - dense).abs() < 1e-20, "{reduced:e} vs {dense:e}");
 }
