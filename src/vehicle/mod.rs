@@ -163,6 +163,29 @@
 //! explicit pair costs less (3 evaluations per step against 4 plus 4 solves): choose it with
 //! `solver.method = 2` in the FMU.
 //!
+//! **On irregular track** (1 km straight, ERRI B176 high level, 120 km/h, rail inputs held
+//! first-order over 10 ms communication steps, Rust side, release, machine load about 2): the
+//! designed track takes one step per communication step (100 per simulated second); the
+//! irregularities at full size 1 786 steps/s (7.6× real time), scaled to 1 % (amplitudes
+//! 10–20 µm) 364 steps/s (46×). A C¹ interpolation of the contact table, tried — a
+//! tensor-product cubic Hermite on the 4 × 4 nodes around the cell, slopes limited by van
+//! Albada's mean `ab(a + b)/(a² + b²)` of the neighbouring differences so that the one-cell
+//! ramps of the tread contact's jumps do not overshoot, bilinear where a node lacks the
+//! zone — leaves the steps where they were: 1 805 and 360 steps/s; the default 20 s
+//! experiment 3 728 steps at 10 ms (3 771 bilinear) and 1 876 with `advance_to` every 1 s
+//! (1 601); `cargo xtask study` moves Y by at most 0.09 kN (Y32, no pads, I = 33 mm). As
+//! implemented it cost 19.5 µs per evaluation against 7.4 µs (the four wheelsets' contact
+//! 16.6 µs against 3.3 µs), so it was not kept. The kinks at the node lines are not what
+//! bounds the step: with the lateral irregularities alone at 1 % (wheelsets within
+//! ±0.11 mm, crossing the centred node lines all the time) the run takes one step per
+//! communication step; at 3 % (±0.34 mm, reaching the tread contact's jump at +0.3 mm)
+//! 127 steps/s, at 10 % (±1.5 mm) 974 (912 with the C¹ table), at full size 1 275. The
+//! vertical irregularities alone take 350 steps/s at 1 % and 1 782 at full size; at 1 % and
+//! communication steps of 2 ms or less the run takes exactly one step per communication step
+//! again, so the integrator's own step there is about 3 ms. The levers are the tread
+//! contact's jumps (above) and the vertical excitation of the wheelsets on the stiff contact,
+//! not the table's smoothness.
+//!
 //! **Same physics.** `cargo xtask study` (12 cases, 5 ms communication steps) with ROS34PW2
 //! at rtol 1e-3 against the former Bogacki–Shampine 3(2) at 1e-4: largest differences of
 //! the quasi-static values 0.5 N in Y (Y32, no pads, I = 165 mm), 0.2 N in Q, 0.001 % in γ,
