@@ -57,9 +57,16 @@
 //! * The system implements [`OdeSystem`]; a physical failure (wheel lift-off, flange climb
 //!   beyond a threshold, …) is returned as [`RhsError::Physical`] with the system's own cause
 //!   type and stops the integration with [`SolveError::System`] naming the time.
-//! * [`Integrator::advance_to`] sub-steps to the target time exactly and returns the
-//!   [`Stats`] of the call, or a [`SolveError`] naming the cause and the time. On an error the
-//!   integrator stays at the last accepted step (`t()` is the last successful time).
+//! * [`Integrator::advance_to`] sub-steps to the target time and returns the [`Stats`] of
+//!   the call, or a [`SolveError`] naming the cause and the time. On an error the
+//!   integrator stays at the last accepted step (`t()` is the last successful time). The
+//!   steps land on the target exactly, unless [`SolverOptions::interpolate`] is set and the
+//!   system was left unchanged since the last call: then they keep their own length, and
+//!   `t()`/`y()` report the target with the state from the cubic Hermite interpolant of the
+//!   step across it (error `O(h⁴)`, within the third-order methods' tolerance). Changing the
+//!   system ([`Integrator::system_mut`]) first takes the integrator back to that reported
+//!   point, so a change acts at the time it is made. On the vehicle's curve entry reported
+//!   every 10 ms this halves the steps (see [`crate::vehicle`], "Integration").
 //! * All buffers are allocated in [`Integrator::new`]; stepping allocates nothing.
 //! * Deterministic: the same inputs give bit-identical results; [`Integrator::save`] /
 //!   [`Integrator::restore`] capture everything the future steps depend on (for the

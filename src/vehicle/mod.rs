@@ -124,15 +124,27 @@
 //! over these. No single local hot spot remains.
 //!
 //! **Through the curve entry and in co-simulation** (the FMU's default experiment: 20 s from
-//! 20 m before the transition at 60 km/h, Rust side, `advance_to` every 10 ms): 0.23 s with
-//! ROS34PW2 (3 771 steps, 17 960 evaluations) against 1.26 s with Bogacki–Shampine 3(2) at
-//! the former default: 87× against 16× real time. Through fmpy, `cargo xtask bench`
-//! (simulate_fmu, which also times the instantiation): 10 ms 0.27 s (74×; before the lazy
-//! tables below 0.41 s, 49×; the former default 0.82 s, 24×), 1 ms 1.30 s (15×; the former
-//! default 1.12 s, 18×), fmpy's own cost 6.6 µs per step on the trivial LinearOscillator in
-//! the same run (1 ms stepping capped near 150×). The 10 ms run step by step (fmpy's
-//! FMU2Slave): the 2 000 doSteps 0.26 s, the initialisation 5 ms, fmpy reading the model
-//! description 22 ms — the integration through the transition is what remains.
+//! 20 m before the transition at 60 km/h, Rust side, `advance_to` every 10 ms). Landing on
+//! every communication point (`solver.interpolate = false`): 3 771 steps, 17 960
+//! evaluations, 0.21 s (97×); with Bogacki–Shampine 3(2) at the former default 1.26 s (16×).
+//! With the dense output (`solver.interpolate = true`, the default; [`crate::solver`]): the
+//! steps run past the communication points and the state there is interpolated, 1 620 steps,
+//! 9 902 evaluations (and one per communication point for the outputs there), 0.13 s
+//! (152×); at 1 ms 0.33 s (61×; landing 0.93 s, 21×; Bogacki–Shampine 3(2) 0.72 s, 28×, so
+//! the implicit method is now the cheaper one at short communication steps too). Of the 1 620 steps, 1 540 fall between 1 s and 8 s (the transition and the first
+//! second of the arc), about 5 per second in the arc. A second rejection in a row renews the
+//! Jacobian only when it is older than 50 steps: renewing it at any age cost 42 Jacobians here
+//! (40 % of all evaluations) against 21. Against a run at rtol 1e-5 the wheel forces of the
+//! first 8 s (a speed change at 5 s included) differ by at most 1.34 kN interpolated and
+//! 0.97 kN landing (99 % of the values within 0.20 and 0.12 kN,
+//! `tests/vehicle_interpolation.rs`); `cargo xtask study` moved by at most 0.06 kN in Y and
+//! 0.32 kN in Q and runs in 1.6 s instead of 2.6 s. Through fmpy, `cargo xtask bench`
+//! (simulate_fmu, which also times reading the model description, 22 ms, and the
+//! instantiation), quiet machine: 10 ms 0.15–0.16 s (127–133×; landing 0.23 s, 85×; before
+//! the lazy tables 0.41 s, 49×; the former default 0.82 s, 24×), 1 ms 0.38 s (52×; landing
+//! 1.29 s, 15.5×), fmpy's own cost 4.9–5.4 µs per step on the trivial LinearOscillator in
+//! the same run (1 ms stepping capped near 190×). Under a parallel build (load about 2):
+//! 10 ms 92×, 1 ms 40×.
 //!
 //! **Instantiation** (`cargo bench --bench vehicle -- instantiation`, medians):
 //! [`Locomotive::new`] 0.88 ms, of which the wheel–rail pair 0.67 ms; it was 205 ms when the
@@ -146,7 +158,7 @@
 //! build (70 ns). [`crate::contact::ContactTable::fill`] restores the eager build where the
 //! first pass must not pay for searches.
 //!
-//! In the arc each 10 ms communication step takes one
+//! Landing on every communication point, each 10 ms communication step in the arc takes one
 //! step (4 evaluations, 4 solves); the transition takes about 500 steps per second, and there
 //! the step is bounded by the contact table's interpolation, not by the integrator: with
 //! `advance_to` every 1 s the 20 s take 1 624 steps on the default grid (lateral 0.1 mm, roll
@@ -158,10 +170,8 @@
 //! 11 mm at 5.2 mm — and any interpolation turns each jump into a ramp one cell wide, steeper
 //! the finer the grid; the wheelsets sweep across them in the transition. Resolving the two
 //! contacts inside the tread zone as separate points (the elastic contact would take them
-//! smoothly) is the lever left. At 10 ms every communication step is also at least one
-//! integrator step (2 000 of the 3 771). At 1 ms communication steps the
-//! explicit pair costs less (3 evaluations per step against 4 plus 4 solves): choose it with
-//! `solver.method = 2` in the FMU.
+//! smoothly) is the lever left. Landing, every communication step is also at least one
+//! integrator step (2 000 of the 3 771), which the dense output removes.
 //!
 //! **On irregular track** (1 km straight, ERRI B176 high level, 120 km/h, rail inputs held
 //! first-order over 10 ms communication steps, Rust side, release, machine load about 2): the

@@ -79,10 +79,14 @@ def test_state_restored_repeats_the_future_bit_for_bit(loco):
         t += h
     state = s.fmu.getFMUstate()
     blob = s.fmu.serializeFMUstate(state)
-    first = []
+    first, steps = [], [s.fmu.getInteger([s.vr["solver.steps"]])[0]]
     for k in range(10):
         s.fmu.doStep(t + k * h, h)
         first.append(s.fmu.getReal(names))
+        steps.append(s.fmu.getInteger([s.vr["solver.steps"]])[0])
+    # solver.interpolate (default): on the straight the sub-steps run past communication
+    # points, so some doSteps only interpolate, the state saved among them.
+    assert 0 in np.diff(steps), steps
     s.fmu.setFMUstate(s.fmu.deSerializeFMUstate(blob))
     again = []
     for k in range(10):
