@@ -61,7 +61,8 @@ fn bench(c: &mut Criterion) {
             1e-6,
         ),
         ("bs32 1e-3", Method::BogackiShampine32, 1e-3, 1e-5),
-        ("ros34pw2 1e-3 (default)", Method::Ros34Pw2, 1e-3, 1e-5),
+        ("ros34pw2 1e-3", Method::Ros34Pw2, 1e-3, 1e-5),
+        ("auto 1e-3 (default)", Method::Auto, 1e-3, 1e-5),
     ] {
         let mut c = cfg.clone();
         c.solver.method = method;

@@ -51,6 +51,7 @@ pub static SOLVER_METHOD: Enumeration = Enumeration {
         ("ros34pw2", "Rosenbrock-W ROS34PW2 3(2), linearly implicit: no stability bound from the stiff wheel-rail modes (communication steps of 5 ms and longer)"),
         ("bogackiShampine32", "explicit Bogacki-Shampine 3(2): steps near 1 ms bounded by stability, cheaper per step (communication steps of 1-2 ms)"),
         ("dormandPrince54", "explicit Dormand-Prince 5(4) (tight tolerances)"),
+        ("auto", "ROS34PW2 where stiffness bounds the step, Bogacki-Shampine 3(2) where the motion needs steps short enough for it (e.g. on irregular track), switched by a stiffness estimate"),
     ],
 };
 
@@ -292,7 +293,7 @@ pub fn variables() -> Vec<Variable> {
             .parameter(Variability::Fixed, Start::Integer(1))
             .describe("force model of the spring/pad assemblies"),
         Variable::enumeration("solver.method", vr::SOLVER_METHOD, &SOLVER_METHOD)
-            .parameter(Variability::Fixed, Start::Integer(1))
+            .parameter(Variability::Fixed, Start::Integer(4))
             .describe("integration method of the sub-steps (tolerances solver.relTolerance, solver.absTolerance)"),
         Variable::boolean("pads.enabled", vr::PADS_ENABLED)
             .parameter(Variability::Fixed, Start::Boolean(true))

@@ -6,11 +6,14 @@
 //! `β = 0.2/k`, `α = 1/k − 0.75β` (0.17 and 0.04 for Dormand–Prince); after a rejection the
 //! step does not grow.
 
-use super::options::SolverOptions;
-use super::rosenbrock::{Transformed, STAGES};
+use super::options::{Method, SolverOptions};
+use super::rosenbrock::{Transformed, ROS34PW2, STAGES};
 use super::tableau::Tableau;
 use super::{OdeSystem, RhsError, SolveError};
 
+mod auto;
+#[cfg(test)]
+pub(crate) use auto::spectral_radius;
 mod dense;
 #[cfg(test)]
 pub(crate) use dense::hermite_weights;
@@ -87,6 +90,23 @@ pub struct SolverState {
     pub previous: Vec<f64>,
     /// Whether the system was changed since the last `advance_to`.
     pub system_changed: bool,
+    /// [`Method::Auto`]: whether the implicit member is in use, the stiffness estimate
+    /// \[1/s\], the consecutive steps for a switch, and the implicit member's step memory
+    /// \[s\] (see [`crate::solver`], "Automatic choice"); `None` for the other methods.
+    pub auto: Option<AutoState>,
+}
+
+/// The switching state of [`Method::Auto`], as plain data.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct AutoState {
+    /// Whether ROS34PW2 (else Bogacki–Shampine 3(2)) takes the next step.
+    pub implicit: bool,
+    /// Spectral-radius estimate of the Jacobian \[1/s\] (0: none yet).
+    pub stiffness: f64,
+    /// Consecutive accepted steps that spoke for a switch.
+    pub votes: u64,
+    /// The step \[s\] ROS34PW2 is expected to take (0: not known).
+    pub implicit_step: f64,
 }
 
 /// The method's coefficients (one per integrator, copied into each Rosenbrock attempt: the
@@ -134,6 +154,8 @@ pub struct Integrator<S: OdeSystem> {
     /// Whether the system was changed since the last `advance_to` (then the next call lands
     /// on its target: the inputs are taken to keep changing).
     touched: bool,
+    /// [`Method::Auto`]: the switching state.
+    auto: Option<AutoState>,
 }
 
 /// Result of one attempted step.
@@ -164,8 +186,14 @@ impl<S: OdeSystem> Integrator<S> {
                 got: 2 * positions,
             });
         }
-        let (scheme, slots, fsal_slot, linear) =
-            match (options.method.tableau(), options.method.rosenbrock()) {
+        let (scheme, slots, fsal_slot, linear) = match options.method {
+            Method::Auto => (
+                Scheme::Rosenbrock(ROS34PW2.transformed()),
+                (STAGES + 1).max(Method::auto_explicit().stages()),
+                1,
+                Linear::new(dim, positions),
+            ),
+            m => match (m.tableau(), m.rosenbrock()) {
                 (Some(t), _) => (
                     Scheme::Explicit(t),
                     t.stages(),
@@ -179,7 +207,8 @@ impl<S: OdeSystem> Integrator<S> {
                     Linear::new(dim, positions),
                 ),
                 (None, None) => unreachable!("every method has coefficients"),
-            };
+            },
+        };
         let mut me = Self {
             system,
             options,
@@ -203,6 +232,7 @@ impl<S: OdeSystem> Integrator<S> {
             y_out: vec![0.0; dim],
             prev: Previous::new(dim),
             touched: false,
+            auto: (options.method == Method::Auto).then(AutoState::start),
         };
         me.set_state(t0, y0)?;
         Ok(me)

@@ -1,6 +1,7 @@
 //! Error-controlled integration of the equations of motion (issue 5, item 5).
 //!
-//! Three methods share one step-size controller (PI, [`SolverOptions`]):
+//! Three methods share one step-size controller (PI, [`SolverOptions`]), and a fourth,
+//! [`Method::Auto`], switches between two of them (below):
 //! * [`Method::DormandPrince54`] (the generic default) and [`Method::BogackiShampine32`]:
 //!   explicit embedded Runge–Kutta pairs with FSAL;
 //! * [`Method::Ros34Pw2`]: the linearly implicit Rosenbrock-W method ROS34PW2 of Rang &
@@ -52,6 +53,26 @@
 //! L-stability, the work on the stiff Prothero–Robinson problem against the explicit pair,
 //! the error control, that Jacobian reuse leaves the converged answer unchanged and that the
 //! Schur complement gives the dense answer.
+//!
+//! # Automatic choice
+//! [`Method::Auto`] (FlexiLoco's default) runs ROS34PW2 where stiffness bounds the step and
+//! Bogacki–Shampine 3(2) where the motion itself needs steps short enough for the explicit
+//! pair, which then does the same step for about half the work (three evaluations against
+//! four evaluations and four solves). Both are of order 3(2) and share the controller, the
+//! first-same-as-last derivative and the dense output, so a switch costs only the decision:
+//! implicit → explicit when the implicit step stays below `3/ρ` (ρ the Jacobian's spectral
+//! radius by power iteration at each new Jacobian) for 20 steps; explicit → implicit when two
+//! stiffness probes in a row (one extra evaluation every 10 steps, in the direction of the
+//! step's error) find the step at its stability bound and the implicit member is expected to
+//! take more than twice the step (the rules and their constants in the integrator's `auto`
+//! module). Measured on the vehicle: on the curve entry (stiffness-bound) it stays implicit,
+//! with the same steps as ROS34PW2; on 1 km of straight track with ERRI B176 high-level
+//! irregularities at 120 km/h, where ROS34PW2's steps are bounded by accuracy at about
+//! 0.55 ms, it switches to the explicit pair within the second second and runs 23× real
+//! time against 9.2× (the explicit pair alone 24×). The tests check the spectral radius on
+//! real and complex spectra, that a stiff problem stays implicit with ROS34PW2's steps, that
+//! a non-stiff one goes explicit and costs fewer evaluations, that a problem turning stiff
+//! goes back to the implicit member, and snapshots with either member.
 //!
 //! # Contract
 //! * The system implements [`OdeSystem`]; a physical failure (wheel lift-off, flange climb
@@ -109,7 +130,7 @@ pub mod tableau;
 mod tests;
 
 pub use error::SolveError;
-pub use integrator::{Integrator, SolverState, Stats};
+pub use integrator::{AutoState, Integrator, SolverState, Stats};
 pub use options::{Method, SolverOptions};
 
 use std::fmt;

@@ -17,6 +17,10 @@ pub enum Method {
     /// the derivative at the new state, one LU factorisation of `I − h·γ·J` whenever the step
     /// or the Jacobian changes, four solves ([`super::rosenbrock`]).
     Ros34Pw2,
+    /// ROS34PW2 where the step is bounded by stiffness, Bogacki–Shampine 3(2) where the motion
+    /// itself needs steps short enough for the explicit pair (half the work per step);
+    /// switched by a stiffness estimate (see the module docs of [`super`], "Automatic choice").
+    Auto,
 }
 
 impl Method {
@@ -25,19 +29,26 @@ impl Method {
         match self {
             Self::DormandPrince54 => Some(&DORMAND_PRINCE_54),
             Self::BogackiShampine32 => Some(&BOGACKI_SHAMPINE_32),
-            Self::Ros34Pw2 => None,
+            Self::Ros34Pw2 | Self::Auto => None,
         }
     }
 
-    /// The coefficients of a Rosenbrock-W method (`None` for an explicit pair).
+    /// The coefficients of a Rosenbrock-W method (`None` for an explicit pair; for
+    /// [`Method::Auto`] its implicit member).
     pub fn rosenbrock(self) -> Option<&'static RosenbrockTableau> {
         match self {
-            Self::Ros34Pw2 => Some(&ROS34PW2),
+            Self::Ros34Pw2 | Self::Auto => Some(&ROS34PW2),
             _ => None,
         }
     }
 
-    /// Orders of the propagated and the embedded solution.
+    /// The explicit member of [`Method::Auto`].
+    pub fn auto_explicit() -> &'static Tableau {
+        &BOGACKI_SHAMPINE_32
+    }
+
+    /// Orders of the propagated and the embedded solution ([`Method::Auto`]: those of both
+    /// members, 3 and 2).
     pub fn orders(self) -> (u32, u32) {
         match (self.tableau(), self.rosenbrock()) {
             (Some(t), _) => (t.order, t.embedded_order),

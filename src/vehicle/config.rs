@@ -102,7 +102,7 @@ impl Default for VehicleConfig {
             },
             table: TableGrid::default(),
             solver: SolverOptions {
-                method: Method::Ros34Pw2,
+                method: Method::Auto,
                 rel_tolerance: 1e-3,
                 abs_tolerance: 1e-5,
                 interpolate: true,

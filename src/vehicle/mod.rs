@@ -196,6 +196,25 @@
 //! contact's jumps (above) and the vertical excitation of the wheelsets on the stiff contact,
 //! not the table's smoothness.
 //!
+//! What bounds the step there (same case, Rust side): the error test's largest components are
+//! the wheelsets' vertical, roll and spin velocities; with the level irregularity alone
+//! (no cross level, no alignment) the steps are still 0.5–1 ms, spread evenly over the
+//! communication step (not a ringing after each new rail input), and neither a C¹ (cubic
+//! Hermite) reconstruction of the rail inputs nor a Jacobian renewed every step (1 429
+//! steps/s) changes that; a looser tolerance helps little (atol 1e-5 → 1e-3: 1 800 → 832
+//! steps/s; rtol 1e-3 → 1e-2: 1 160). The steps follow the wheelsets' forced vertical
+//! motion on the stiff contact at the tolerance, so ROS34PW2's steps there are shorter than
+//! the explicit pair's stability bound, and the explicit pair does them for half the work:
+//! Bogacki–Shampine 3(2) 24× real time (1 240 steps/s, at its stability bound: a
+//! spectral-radius estimate of 2 200–3 200 1/s at 120 km/h), Dormand–Prince 5(4) 22×,
+//! ROS34PW2 9.2×. The default [`crate::solver::Method::Auto`] switches to the explicit pair
+//! within the second second of the run and reaches 23×; on the curve entry it stays implicit
+//! with ROS34PW2's steps. It is also the more accurate there: over the first 6 s against a
+//! run at rtol 1e-6, the wheel forces' RMS error relative to their RMS variation (after the
+//! run-in) is Y 0.79 %, Q 1.89 % with auto (7 280 steps, 28 819 evaluations) against Y
+//! 1.85 %, Q 2.33 % with ROS34PW2 (10 553 steps, 54 510 evaluations)
+//! (`cargo test --release --test vehicle_rough_track -- --ignored --nocapture`).
+//!
 //! **Same physics.** `cargo xtask study` (12 cases, 5 ms communication steps) with ROS34PW2
 //! at rtol 1e-3 against the former Bogacki–Shampine 3(2) at 1e-4: largest differences of
 //! the quasi-static values 0.5 N in Y (Y32, no pads, I = 165 mm), 0.2 N in Q, 0.001 % in γ,

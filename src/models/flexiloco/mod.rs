@@ -84,6 +84,7 @@ pub fn config(values: &Values) -> Result<VehicleConfig, String> {
     cfg.solver.method = match int(vr::SOLVER_METHOD) {
         2 => Method::BogackiShampine32,
         3 => Method::DormandPrince54,
+        4 => Method::Auto,
         _ => Method::Ros34Pw2,
     };
     cfg.solver.interpolate = values.boolean[vr::SOLVER_INTERPOLATE as usize];

@@ -6,10 +6,12 @@
 //! eight vertical rail displacements, then the state vector and its derivative; the
 //! Rosenbrock-W counters: Jacobian evaluations, factorisations, Jacobian age, factorisation
 //! step; the dense output: output time, previous step's start, system-changed flag,
-//! previous-step flag, then the previous step's state and derivative (`2·states` numbers,
-//! zeros when the flag is 0); last the Jacobian (`states²` numbers, or none).
+//! previous-step flag; the automatic method choice: present flag, implicit flag, stiffness,
+//! votes, implicit step (zeros when absent); then the previous step's state and derivative
+//! (`2·states` numbers, zeros when its flag is 0); last the Jacobian (`states²` numbers, or
+//! none).
 
-use crate::solver::{SolverState, Stats};
+use crate::solver::{AutoState, SolverState, Stats};
 use crate::track::{RailDisplacements, WHEELSETS};
 use crate::vehicle::{Inputs, Snapshot};
 
@@ -17,8 +19,10 @@ use crate::vehicle::{Inputs, Snapshot};
 const HEADER: usize = 11 + WHEELSETS + 4 * WHEELSETS;
 /// Rosenbrock-W numbers after the derivative.
 const LINEAR: usize = 4;
-/// Dense-output numbers before the previous step's vectors.
+/// Dense-output numbers before the automatic choice.
 const DENSE: usize = 4;
+/// Numbers of the automatic method choice, before the previous step's vectors.
+const AUTO: usize = 5;
 
 /// Writes `s` into `out` (cleared first; no allocation once `out` has grown to size).
 pub fn flatten(s: &Snapshot, out: &mut Vec<f64>) {
@@ -53,6 +57,14 @@ pub fn flatten(s: &Snapshot, out: &mut Vec<f64>) {
         f64::from(u8::from(sv.system_changed)),
         f64::from(u8::from(!sv.previous.is_empty())),
     ]);
+    let a = sv.auto.unwrap_or_default();
+    out.extend_from_slice(&[
+        f64::from(u8::from(sv.auto.is_some())),
+        f64::from(u8::from(a.implicit)),
+        a.stiffness,
+        a.votes as f64,
+        a.implicit_step,
+    ]);
     if sv.previous.is_empty() {
         out.resize(out.len() + 2 * sv.y.len(), 0.0);
     } else {
@@ -63,7 +75,7 @@ pub fn flatten(s: &Snapshot, out: &mut Vec<f64>) {
 
 /// Reads what [`flatten`] wrote for a model of `states` states; the error says what is wrong.
 pub fn unflatten(x: &[f64], states: usize) -> Result<Snapshot, String> {
-    let want = HEADER + 4 * states + LINEAR + DENSE;
+    let want = HEADER + 4 * states + LINEAR + DENSE + AUTO;
     if x.len() != want && x.len() != want + states * states {
         return Err(format!(
             "the FMU state holds {} numbers, the locomotive needs {want} (or {} with a Jacobian)",
@@ -87,7 +99,7 @@ pub fn unflatten(x: &[f64], states: usize) -> Result<Snapshot, String> {
         }
     };
     let previous = if flag(dense + 3, "previous-step")? {
-        x[dense + DENSE..want].to_vec()
+        x[dense + DENSE + AUTO..want].to_vec()
     } else {
         Vec::new()
     };
@@ -120,6 +132,7 @@ pub fn unflatten(x: &[f64], states: usize) -> Result<Snapshot, String> {
             previous_time: x[dense + 1],
             previous,
             system_changed: flag(dense + 2, "system-changed")?,
+            auto: auto(x, dense + DENSE)?,
         },
         inputs: Inputs {
             v: x[8],
@@ -129,6 +142,28 @@ pub fn unflatten(x: &[f64], states: usize) -> Result<Snapshot, String> {
             rails,
         },
     })
+}
+
+/// The automatic method choice stored from `at` (see the layout).
+fn auto(x: &[f64], at: usize) -> Result<Option<AutoState>, String> {
+    let flag = |v: f64, what: &str| match v {
+        0.0 => Ok(false),
+        1.0 => Ok(true),
+        v => Err(format!("FMU state: {what} flag is {v}, not 0 or 1")),
+    };
+    if !flag(x[at], "automatic-method")? {
+        return Ok(None);
+    }
+    let votes = x[at + 3];
+    if !(votes >= 0.0 && votes.fract() == 0.0 && votes < 9.007_199_254_740_992e15) {
+        return Err(format!("FMU state: automatic-method votes = {votes} is not a count"));
+    }
+    Ok(Some(AutoState {
+        implicit: flag(x[at + 1], "implicit-member")?,
+        stiffness: x[at + 2],
+        votes: votes as u64,
+        implicit_step: x[at + 4],
+    }))
 }
 
 #[cfg(test)]
@@ -162,6 +197,12 @@ mod tests {
                 previous_time: 1.1,
                 previous: ramp(0.7).repeat(2),
                 system_changed: true,
+                auto: Some(AutoState {
+                    implicit: false,
+                    stiffness: 1500.0,
+                    votes: 3,
+                    implicit_step: 5e-4,
+                }),
             },
             inputs: Inputs {
                 v: 20.0,
@@ -178,15 +219,16 @@ mod tests {
         let s = sample(7);
         let mut flat = Vec::new();
         flatten(&s, &mut flat);
-        assert_eq!(flat.len(), HEADER + 14 + LINEAR + DENSE + 14 + 49);
+        assert_eq!(flat.len(), HEADER + 14 + LINEAR + DENSE + AUTO + 14 + 49);
         assert_eq!(unflatten(&flat, 7).unwrap(), s);
         // Without a previous step (or Jacobian) the same numbers come back too.
         let mut s = s;
         s.solver.previous.clear();
         s.solver.jacobian.clear();
         s.solver.output_time = s.solver.t;
+        s.solver.auto = None;
         flatten(&s, &mut flat);
-        assert_eq!(flat.len(), HEADER + 14 + LINEAR + DENSE + 14);
+        assert_eq!(flat.len(), HEADER + 14 + LINEAR + DENSE + AUTO + 14);
         assert_eq!(unflatten(&flat, 7).unwrap(), s);
     }
 
@@ -204,6 +246,9 @@ mod tests {
         let mut bad = flat.clone();
         bad[HEADER + 6 + LINEAR + 2] = 2.0;
         assert!(unflatten(&bad, 3).unwrap_err().contains("system-changed"));
+        let mut bad = flat.clone();
+        bad[HEADER + 6 + LINEAR + DENSE + 1] = 0.5;
+        assert!(unflatten(&bad, 3).unwrap_err().contains("implicit-member"));
         let mut bad = flat;
         bad[11 + WHEELSETS] = f64::NAN;
         assert!(unflatten(&bad, 3).is_err());

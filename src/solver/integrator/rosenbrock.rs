@@ -25,8 +25,8 @@ pub(super) struct Linear {
     /// The step of the factorisation \[s\]; 0 when not factorised.
     pub(super) h_w: f64,
     /// Solve scratch and the perturbed derivative of the finite differences.
-    scratch: Vec<f64>,
-    perturbed: Vec<f64>,
+    pub(super) scratch: Vec<f64>,
+    pub(super) perturbed: Vec<f64>,
 }
 
 impl Linear {
@@ -80,6 +80,7 @@ impl<S: OdeSystem> Integrator<S> {
         self.linear.jacobian_valid = true;
         self.linear.age = 0;
         self.linear.h_w = 0.0;
+        self.measure_stiffness();
         Ok(())
     }
 

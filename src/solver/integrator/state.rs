@@ -31,6 +31,7 @@ impl<S: OdeSystem> Integrator<S> {
                 Vec::new()
             },
             system_changed: self.touched,
+            auto: self.auto,
         }
     }
 
@@ -101,6 +102,21 @@ impl<S: OdeSystem> Integrator<S> {
                 ));
             }
         }
+        if s.auto.is_some() != self.auto.is_some() {
+            return Err(invalid(
+                "saved automatic method choice",
+                f64::from(u8::from(s.auto.is_some())),
+                "present exactly when the method is auto",
+            ));
+        }
+        if let Some(a) = s.auto {
+            if !(a.stiffness.is_finite() && a.stiffness >= 0.0) {
+                return Err(invalid("saved stiffness estimate", a.stiffness, "finite and >= 0"));
+            }
+            if !(a.implicit_step.is_finite() && a.implicit_step >= 0.0) {
+                return Err(invalid("saved implicit step", a.implicit_step, "finite and >= 0 s"));
+            }
+        }
         if s.derivative_valid {
             if let Some(index) = s.derivative.iter().position(|v| !v.is_finite()) {
                 return Err(SolveError::NonFiniteInput { index });
@@ -146,6 +162,8 @@ impl<S: OdeSystem> Integrator<S> {
             self.interpolate_to(s.output_time);
         }
         self.touched = s.system_changed;
+        self.auto = s.auto;
+        self.apply_member();
         apply(&mut self.system);
         Ok(())
     }

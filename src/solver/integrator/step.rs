@@ -23,7 +23,7 @@ impl<S: OdeSystem> Integrator<S> {
     /// Integrates from `t()` to `t_end` \[s\] (≥ `t()`), returning the work of this call. The
     /// steps land on `t_end` exactly, unless [`SolverOptions::interpolate`] is set and the
     /// system was not changed since the last call: then they go their own length and the
-    /// state at `t_end` is interpolated from the step that passed it (see [`super::dense`]).
+    /// state at `t_end` is interpolated from the step that passed it (cubic Hermite).
     /// On an error the integrator stays at the last accepted step.
     ///
     /// [`SolverOptions::interpolate`]: crate::solver::SolverOptions::interpolate
@@ -135,6 +135,7 @@ impl<S: OdeSystem> Integrator<S> {
     fn accept(&mut self, h: f64, err: f64, last: bool, t_end: f64) {
         let d = self.dim;
         let s = self.fsal_slot;
+        let explicit_stiffness = self.probe_stiffness(h);
         self.stats.accepted += 1;
         self.keep_previous();
         self.t = if last { t_end } else { self.t + h };
@@ -147,6 +148,7 @@ impl<S: OdeSystem> Integrator<S> {
                 self.linear.invalidate();
             }
         }
+        self.choose_member(h, explicit_stiffness);
         if self.options.fixed_step.is_some() {
             return;
         }
@@ -169,7 +171,8 @@ impl<S: OdeSystem> Integrator<S> {
     /// Records a rejection and sets the smaller step, or reports underflow.
     fn reject(&mut self, h_new: f64) -> Result<(), SolveError<S::Failure>> {
         self.stats.rejected += 1;
-        if self.last_rejected && self.linear.age > REFRESH_AGE {
+        let implicit = matches!(self.scheme, Scheme::Rosenbrock(_));
+        if implicit && self.last_rejected && self.linear.age > REFRESH_AGE {
             // A second rejection in a row: an outdated Jacobian may be why, evaluate it
             // afresh at (t, y). (A single rejection is mostly an event in the solution, e.g.
             // a contact or a stop closing, which a new Jacobian does not help; nor does it

@@ -1,6 +1,7 @@
 //! Tests of the integrator against closed-form solutions and its own contract.
 
 mod accuracy;
+mod auto;
 mod dense;
 mod failures;
 mod state;

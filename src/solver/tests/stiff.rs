@@ -7,7 +7,7 @@ use crate::solver::*;
 /// `y' = λ·(y − cos t) − sin t` with `λ = −1e5`: `y = cos t` from `y(0) = 1` (Hairer &
 /// Wanner II, the Prothero–Robinson test).
 #[derive(Debug)]
-struct ProtheroRobinson;
+pub(super) struct ProtheroRobinson;
 
 impl OdeSystem for ProtheroRobinson {
     type Failure = Infallible;

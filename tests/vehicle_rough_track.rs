@@ -1,0 +1,101 @@
+//! The automatic method choice on rough track, against a tight-tolerance reference: 1 km of
+//! straight with ERRI B176 high-level irregularities at 120 km/h (the SSP system's default
+//! experiment, Rust side), rail inputs moved linearly over 10 ms communication steps as
+//! FlexiLoco's `rails.ramp` does. A measurement of several seconds in release, so ignored by
+//! the test command; run it with
+//! `cargo test --release --test vehicle_rough_track -- --ignored --nocapture`.
+
+use flexiloco::solver::Method;
+use flexiloco::track::irregularity::{FadeIn, SyntheticParams, TrackIrregularity};
+use flexiloco::track::{RailDisplacements, TrackParams};
+use flexiloco::vehicle::{Locomotive, VehicleConfig};
+
+const STEP: f64 = 0.01;
+const END: f64 = 6.0;
+
+/// Y and Q of the eight wheels every communication step, and the evaluations spent.
+fn run(method: Method, rtol: f64) -> (Vec<[f64; 16]>, u64, u64) {
+    let mut track = TrackParams::curve_300m();
+    track.straight_length = 1120.0;
+    let mut cfg = VehicleConfig {
+        start: 20.0,
+        track,
+        speed: 120.0 / 3.6,
+        ..VehicleConfig::default()
+    };
+    cfg.solver.method = method;
+    cfg.solver.rel_tolerance = rtol;
+    cfg.solver.abs_tolerance = 1e-2 * rtol;
+    let mut loco = Locomotive::new(cfg).unwrap();
+    let axles = [5.6, 3.1, -3.1, -5.6];
+    let track = TrackIrregularity::synthetic(&SyntheticParams::default(), axles)
+        .unwrap()
+        .with_fade_in(FadeIn::new(20.0 + axles[0], 50.0).unwrap());
+    let (mut before, mut out) = (RailDisplacements::zero(), Vec::new());
+    for k in 1..=(END / STEP).round() as u32 {
+        let p = track.under_wheels(loco.outputs().s).unwrap();
+        let slope = |a: &[[f64; 2]; 4], b: [[f64; 2]; 4]| {
+            core::array::from_fn(|i| [0, 1].map(|j| (b[i][j] - a[i][j]) / STEP))
+        };
+        let mut rails = before;
+        rails
+            .set_rates(
+                loco.time(),
+                slope(before.dy_all(), p.map(|w| w.dy)),
+                slope(before.dz_all(), p.map(|w| w.dz)),
+            )
+            .unwrap();
+        loco.set_rails(rails);
+        loco.advance_to(STEP * f64::from(k)).unwrap();
+        rails.settle(loco.time());
+        loco.set_rails(rails);
+        before = rails;
+        let mut f = [0.0; 16];
+        for (n, w) in loco.outputs().wheelsets.iter().flat_map(|ws| ws.wheels.iter()).enumerate() {
+            f[2 * n] = w.y;
+            f[2 * n + 1] = w.q;
+        }
+        out.push(f);
+    }
+    let o = loco.outputs();
+    (out, o.rhs_evaluations, o.solver_steps)
+}
+
+/// RMS error over RMS variation of the reference after 2 s (past the run-in) \[%\]: (Y, Q).
+fn relative_error(reference: &[[f64; 16]], x: &[[f64; 16]]) -> (f64, f64) {
+    let from = (2.0 / STEP) as usize;
+    let n = (reference.len() - from) as f64;
+    let mut sums = [0.0; 4];
+    for c in 0..16 {
+        let mean = reference[from..].iter().map(|r| r[c]).sum::<f64>() / n;
+        for (a, b) in reference[from..].iter().zip(&x[from..]) {
+            sums[2 * (c % 2)] += (a[c] - b[c]).powi(2);
+            sums[2 * (c % 2) + 1] += (a[c] - mean).powi(2);
+        }
+    }
+    (100.0 * (sums[0] / sums[1]).sqrt(), 100.0 * (sums[2] / sums[3]).sqrt())
+}
+
+#[test]
+#[ignore = "a measurement of several seconds in release"]
+fn auto_on_rough_track_is_as_accurate_as_ros34pw2_for_less_work() {
+    let (reference, ..) = run(Method::Ros34Pw2, 1e-6);
+    let mut rows = Vec::new();
+    for (name, method) in [
+        ("ros34pw2", Method::Ros34Pw2),
+        ("auto", Method::Auto),
+        ("bogackiShampine32", Method::BogackiShampine32),
+    ] {
+        let (x, evaluations, steps) = run(method, 1e-3);
+        let (ey, eq) = relative_error(&reference, &x);
+        println!(
+            "{name}: {steps} steps, {evaluations} evaluations; RMS error / RMS variation \
+             Y {ey:.2} %, Q {eq:.2} %"
+        );
+        rows.push((evaluations, ey, eq));
+    }
+    let (ros, auto) = (rows[0], rows[1]);
+    assert!(auto.1 < 1.2 * ros.1 && auto.2 < 1.2 * ros.2, "{auto:?} against {ros:?}");
+    // ROS34PW2 also solves four linear systems per step: fewer evaluations alone is less work.
+    assert!(auto.0 < ros.0, "{auto:?} against {ros:?}");
+}
