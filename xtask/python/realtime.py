@@ -7,12 +7,18 @@ number of 1 ms steps: its wall time per step is fmpy's overhead, which caps the 
 factor of any model at 1 ms stepping.
 """
 
+import os
 import shutil
 import sys
 import tempfile
 import time
 
-from fmpy import extract, simulate_fmu
+# numpy's OpenBLAS keeps worker threads that spin after use; on a 2-core machine they took
+# 8 % of the samples and 15 % of the wall time of FlexiLoco's 10 ms run (0.19 against
+# 0.165 s). The FMU is single-threaded: measure it without them (before numpy is imported).
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+from fmpy import extract, simulate_fmu  # noqa: E402
 
 STOP = 20.0
 
