@@ -38,6 +38,7 @@ pub mod vr {
     pub const SLIP_THRESHOLD: u32 = 32;
     pub const CUT_TIME: u32 = 33;
     pub const RESTORE_TIME: u32 = 34;
+    pub const SLIP_BAND: u32 = 35;
 }
 
 /// The start speed, FlexiLoco's (60 km/h) \[m/s\].
@@ -94,10 +95,12 @@ pub fn variables() -> Vec<Variable> {
         param("gear.efficiency", vr::GEAR_EFFICIENCY, "1", 0.975, Some(1.0),
               "gear efficiency: wheelset torque = efficiency * ratio * motor torque"),
         param("adhesion.slipThreshold", vr::SLIP_THRESHOLD, "1", 0.03, None,
-              "longitudinal slip above which the wheelset's torque is cut"),
+              "longitudinal slip at and above which the wheelset's torque is cut entirely"),
         param("adhesion.cutTime", vr::CUT_TIME, "s", 0.05, None, "time constant of the torque cut"),
         param("adhesion.restoreTime", vr::RESTORE_TIME, "s", 0.5, None,
               "time constant of the torque restoration below the threshold"),
+        param("adhesion.slipBand", vr::SLIP_BAND, "1", 0.01, None,
+              "width of the slip band below the threshold over which the cut grows from none to all (0: all or nothing at the threshold)"),
     ]);
     v
 }

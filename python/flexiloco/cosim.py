@@ -36,9 +36,9 @@ G = 9.80665
 TWO_S0 = 1.5  # m
 WHEEL_RADIUS = 0.625  # m, FlexiLoco's geometry.wheelRadius default
 
-# Communication step of the runs [s]: 200 Hz sampling for the 20 Hz low-pass. At 10 ms the
-# slip control loop, closed over the exchange (the torque answers an ω one step old), goes
-# unstable in the curve at full demand (a wheel lifts off after 3.9 s); at 5 ms it holds.
+# Communication step of the runs [s]: 200 Hz sampling for the 20 Hz low-pass. The slip
+# control loop is closed over the exchange (the torque answers an ω one step old); with the
+# drive's proportional slip band 10 ms gives the same quasi-static forces.
 STEP = 0.005
 CURVE_SPEED = 80.0 / 3.6  # m/s
 CURVE = {  # FlexiLoco's track for the curve runs (lengths in m)
@@ -346,9 +346,9 @@ def _curve_section(v):
         "share of the guiding that the flange of the leading outer wheel carries.",
         "",
         f"Largest |Y/Q| in the evaluated arc: {v['YQ_max_coasting']:.2f} coasting, "
-        f"{v['YQ_max_traction']:.2f} at full demand — the peaks at full demand come with "
-        "the slip control's torque cuts (figures below): the sudden change of the leading "
-        "wheelset's longitudinal creep force shakes its guiding.",
+        f"{v['YQ_max_traction']:.2f} at full demand. The adhesion control holds the leading "
+        "wheelsets in its slip band below the threshold with a steady torque reduction "
+        "(table above, figures below) instead of cutting and restoring their torque.",
         "",
         "![Y/Q](YQ.svg)",
         "",

@@ -26,6 +26,7 @@ pub fn params(values: &Values) -> DriveParams {
             slip_threshold: r(vr::SLIP_THRESHOLD),
             cut_time: r(vr::CUT_TIME),
             restore_time: r(vr::RESTORE_TIME),
+            slip_band: r(vr::SLIP_BAND),
         },
     }
 }

@@ -1,19 +1,28 @@
-//! Adhesion (slip) control: each wheelset's torque is cut while its longitudinal slip
-//! exceeds a threshold and restored once it is below.
+//! Adhesion (slip) control: each wheelset's torque is reduced as its longitudinal slip
+//! approaches a threshold and cut entirely at and above it.
 //!
 //! Slip of wheelset i: `σ = (ω r − v) / v` \[1\] (v ≥ [`MIN_SPEED`]). The state is the
 //! torque reduction ρ ∈ [0, 1] of each wheelset (torque = (1 − ρ) · demanded torque), a
-//! first-order lag towards 1 while σ > σ_max (time constant τ_cut) and towards 0 otherwise
-//! (τ_restore). Over a step h with the slip held, exactly:
+//! first-order lag towards the reduction the slip asks for,
 //!
 //! ```text
-//! ρ(t + h) = ρ∞ + (ρ(t) − ρ∞) · exp(−h / τ),   ρ∞ = 1, τ = τ_cut   if σ > σ_max
-//!                                              ρ∞ = 0, τ = τ_restore otherwise
+//! ρ∞(σ) = clamp((σ − (σ_max − Δσ)) / Δσ, 0, 1)     (Δσ > 0: a proportional band below σ_max)
+//! ρ∞(σ) = 1 if σ > σ_max, else 0                 (Δσ = 0: all or nothing)
 //! ```
 //!
+//! with the time constant τ_cut while the reduction grows (ρ∞ > ρ) and τ_restore while it
+//! falls. Over a step h with the slip held, exactly `ρ(t + h) = ρ∞ + (ρ(t) − ρ∞)·exp(−h/τ)`.
+//!
 //! Defaults: σ_max = 0.03 (3 %: near the adhesion maximum of dry rail, 1–5 % in the
-//! literature), τ_cut = 0.05 s (an inverter cuts torque within tens of ms), τ_restore =
-//! 0.5 s (re-application slower, to avoid hunting).
+//! literature), Δσ = 0.01, τ_cut = 0.05 s (an inverter cuts torque within tens of ms),
+//! τ_restore = 0.5 s (re-application slower, to avoid hunting).
+//!
+//! Why a band: with all or nothing, the controller in a co-simulation loop (torque held over
+//! the communication step, slip read at its end) is a relay with a delay and chatters. In
+//! the 300 m curve at full demand (`cargo xtask cosim`) it shook the leading wheelset's
+//! guiding (largest Y/Q 0.65 at 5 ms communication steps against 0.37 coasting) and lifted
+//! the leading inner wheel off at 10 ms. With the 1 % band the loop settles (largest slip
+//! 2.05 %, Y/Q 0.26) and 5 ms and 10 ms give the same quasi-static forces to 0.01 kN.
 
 use super::{check, TractionError, WHEELSETS};
 
@@ -33,6 +42,9 @@ pub struct AdhesionParams {
     pub cut_time: f64,
     /// Time constant of the restoration \[s\] (> 0).
     pub restore_time: f64,
+    /// Width Δσ of the proportional band below the threshold \[1\] (0 … σ_max; 0: all or
+    /// nothing).
+    pub slip_band: f64,
 }
 
 impl Default for AdhesionParams {
@@ -41,6 +53,7 @@ impl Default for AdhesionParams {
             slip_threshold: 0.03,
             cut_time: 0.05,
             restore_time: 0.5,
+            slip_band: 0.01,
         }
     }
 }
@@ -70,6 +83,12 @@ impl AdhesionControl {
             p.restore_time > 0.0,
             pos,
         )?;
+        check(
+            "adhesion.slipBand",
+            p.slip_band,
+            (0.0..=p.slip_threshold).contains(&p.slip_band),
+            "in 0 ... adhesion.slipThreshold",
+        )?;
         Ok(AdhesionControl {
             p,
             reduction: [0.0; WHEELSETS],
@@ -98,16 +117,30 @@ impl AdhesionControl {
     /// Advances every wheelset by `h` \[s\] with its slip held.
     pub fn advance(&mut self, slip: &[f64; WHEELSETS], h: f64) -> Result<(), TractionError> {
         check("h", h, h >= 0.0, "finite and >= 0 s")?;
-        for (r, s) in self.reduction.iter_mut().zip(slip) {
+        for (i, s) in slip.iter().enumerate() {
             check("wheelset slip", *s, true, "finite (v >= 0.5 m/s)")?;
-            let (target, tau) = if *s > self.p.slip_threshold {
-                (1.0, self.p.cut_time)
+            let target = self.target(*s);
+            let r = &mut self.reduction[i];
+            let tau = if target > *r {
+                self.p.cut_time
             } else {
-                (0.0, self.p.restore_time)
+                self.p.restore_time
             };
             *r = target + (*r - target) * (-h / tau).exp();
         }
         Ok(())
+    }
+
+    /// The reduction ρ∞ \[1\] the slip `s` asks for (module docs).
+    pub fn target(&self, s: f64) -> f64 {
+        let (max, band) = (self.p.slip_threshold, self.p.slip_band);
+        if band > 0.0 {
+            ((s - (max - band)) / band).clamp(0.0, 1.0)
+        } else if s > max {
+            1.0
+        } else {
+            0.0
+        }
     }
 }
 
@@ -141,10 +174,35 @@ mod tests {
         // Slip back at 1 %: restoration with 0.5 s.
         c.advance(&[0.01; 4], 0.5).unwrap();
         assert!((c.reduction()[1] - r[1] * (-1.0f64).exp()).abs() < 1e-12);
-        // At exactly the threshold there is no cut.
-        let mut e = AdhesionControl::new(AdhesionParams::default()).unwrap();
+        // All or nothing (no band): at exactly the threshold there is no cut.
+        let relay = AdhesionParams {
+            slip_band: 0.0,
+            ..AdhesionParams::default()
+        };
+        let mut e = AdhesionControl::new(relay).unwrap();
         e.advance(&[0.03; 4], 1.0).unwrap();
         assert_eq!(*e.reduction(), [0.0; 4]);
+    }
+
+    #[test]
+    fn proportional_band_below_the_threshold() {
+        let c = AdhesionControl::new(AdhesionParams::default()).unwrap();
+        // Band 2 % … 3 %: none at 2 %, half at 2.5 %, all at 3 % and above.
+        for (s, want) in [(0.0, 0.0), (0.02, 0.0), (0.025, 0.5), (0.0275, 0.75), (0.03, 1.0), (0.08, 1.0)] {
+            assert!((c.target(s) - want).abs() < 1e-12, "slip {s}: {}", c.target(s));
+        }
+        // At 2.5 % slip held the reduction settles at one half: growing with τ_cut from 0,
+        // 0.5·(1 − e^-1) after 0.05 s; falling with τ_restore from 1, 0.5 + 0.5·e^-1 after
+        // 0.5 s.
+        let mut up = c.clone();
+        up.advance(&[0.025; 4], 0.05).unwrap();
+        assert!((up.reduction()[0] - 0.5 * (1.0 - (-1.0f64).exp())).abs() < 1e-12);
+        let mut down = c.clone();
+        down.set_reduction([1.0; 4]).unwrap();
+        down.advance(&[0.025; 4], 0.5).unwrap();
+        assert!((down.reduction()[0] - (0.5 + 0.5 * (-1.0f64).exp())).abs() < 1e-12);
+        up.advance(&[0.025; 4], 10.0).unwrap();
+        assert!((up.reduction()[0] - 0.5).abs() < 1e-12);
     }
 
     #[test]
@@ -155,6 +213,12 @@ mod tests {
         };
         let e = AdhesionControl::new(p).unwrap_err().to_string();
         assert_eq!(e, "adhesion.cutTime = 0: must be finite and > 0");
+        let wide = AdhesionParams {
+            slip_band: 0.05,
+            ..AdhesionParams::default()
+        };
+        let e = AdhesionControl::new(wide).unwrap_err().to_string();
+        assert!(e.starts_with("adhesion.slipBand = 0.05"), "{e}");
         let mut c = AdhesionControl::new(AdhesionParams::default()).unwrap();
         assert!(c.set_reduction([0.0, 1.5, 0.0, 0.0]).is_err());
         assert!(c.advance(&[f64::NAN; 4], 0.1).is_err());

@@ -169,10 +169,27 @@ def test_slip_control_keeps_slip_under_its_threshold(curve):
                      if v.name == "adhesion.slipThreshold")
     ctl, free = curve["curve_traction"], curve["uncontrolled"]
     slip = np.array([ctl[f"slip{i}"] for i in cosim.WHEELSETS])
-    # The control cuts torque once the threshold is passed (time constant 50 ms): the
-    # slip stays below it but for overshoots of under half the threshold, ...
+    # The control reduces the torque over its band below the threshold and cuts it all
+    # above (time constant 50 ms): the slip stays below it but for overshoots of under half
+    # the threshold, ...
     assert np.percentile(slip, 99) <= threshold
     assert np.max(slip) < 1.5 * threshold
     # ... where without the control the leading wheelset of a bogie slips above it most
     # of the run.
     assert np.mean(free["slip1"] > threshold) > 0.5
+
+
+def test_full_demand_forces_do_not_depend_on_the_communication_step(archive, curve):
+    """The adhesion control's slip band keeps the loop through the exchange settled: at 10 ms
+    the quasi-static guiding forces at full demand are those at 5 ms. All or nothing at the
+    threshold (band 0) chatters over the exchange and lifts a wheel off at 10 ms."""
+    name, stop, overrides = cosim.runs()[1]
+    assert name == "curve_traction"
+    t, res = cosim.simulate(archive, "fmpy", stop, 0.01, overrides)
+    coarse = cosim.columns(t, res)
+    for i, j in cosim.WHEELS:
+        assert qst(coarse, f"Y{i}{j}") == pytest.approx(
+            qst(curve["curve_traction"], f"Y{i}{j}"), abs=100.0), f"Y{i}{j}"
+    with pytest.raises(Exception, match="lift-off"):
+        cosim.simulate(archive, "fmpy", stop, 0.01,
+                       {**overrides, "drive.adhesion.slipBand": 0.0})

@@ -87,7 +87,7 @@ def main(archive, loco, oscillator):
               f"alone {w_alone:.2f} s, {sim / w_alone:.1f}x, initialization {init_alone:.2f} s;"
               f" the coupling costs {(w_sys - w_alone) / (sim / step) * 1e6:.1f} µs per step")
     print(f"  the curve runs of `cargo xtask cosim` ({cosim.CURVE_STOP:.1f} s simulated):")
-    for name, step, demand in [("coasting", 1e-2, 0.0), ("full demand", 5e-3, 1.0),
+    for name, step, demand in [("coasting", 1e-2, 0.0), ("full demand", 1e-2, 1.0),
                                ("full demand", 1e-3, 1.0)]:
         overrides = {**cosim.CURVE, "track.scale": 0.0, "drive.demand": demand}
         walls = coupled(archive, step, overrides, cpu, cosim.CURVE_STOP)
