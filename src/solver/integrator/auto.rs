@@ -23,6 +23,7 @@
 
 use super::{AutoState, Integrator, Scheme, Source};
 use crate::solver::rosenbrock::ROS34PW2;
+use crate::solver::tableau::Tableau;
 use crate::solver::{Method, OdeSystem};
 
 /// `h·ρ` of an implicit step below which the explicit pair costs less.
@@ -99,14 +100,19 @@ impl<S: OdeSystem> Integrator<S> {
     /// its derivative, `y_stage` the step's error vector), every [`PROBE_EVERY`] steps: the
     /// stiffness in the direction of the error, `‖f(y₁ + δ·ê) − f(y₁)‖ / δ` with `ê` the unit
     /// error vector (at the explicit pair's stability bound the error is the growing stiff
-    /// component), one extra evaluation into the slot the explicit pair leaves free.
-    pub(super) fn probe_stiffness(&mut self, h: f64) -> Option<f64> {
+    /// component), one extra evaluation into the slot the explicit pair leaves free. Returns
+    /// whether the system was evaluated, and the estimate.
+    pub(super) fn probe_stiffness(&mut self, h: f64) -> (bool, Option<f64>) {
         let (Some(_), Scheme::Explicit(tab)) = (self.auto, self.scheme) else {
-            return None;
+            return (false, None);
         };
         if self.stats.accepted % PROBE_EVERY != 0 {
-            return None;
+            return (false, None);
         }
+        (true, self.probe(tab, h))
+    }
+
+    fn probe(&mut self, tab: &Tableau, h: f64) -> Option<f64> {
         let (d, free) = (self.dim, tab.stages());
         let norm = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
         let (ne, ny) = (norm(&self.y_stage), norm(&self.y_new));

@@ -135,13 +135,14 @@ impl<S: OdeSystem> Integrator<S> {
     fn accept(&mut self, h: f64, err: f64, last: bool, t_end: f64) {
         let d = self.dim;
         let s = self.fsal_slot;
-        let explicit_stiffness = self.probe_stiffness(h);
+        let (probed, explicit_stiffness) = self.probe_stiffness(h);
         self.stats.accepted += 1;
         self.keep_previous();
         self.t = if last { t_end } else { self.t + h };
         std::mem::swap(&mut self.y, &mut self.y_new);
         self.k.copy_within(s * d..(s + 1) * d, 0); // first same as last
-        self.last_eval_current = true;
+        // The system's last evaluation is the new state's, unless a stiffness probe followed.
+        self.last_eval_current = !probed;
         if let Scheme::Rosenbrock(_) = self.scheme {
             self.linear.age += 1;
             if self.linear.age >= self.options.jacobian_max_age {

@@ -124,3 +124,46 @@ fn snapshot_with_the_explicit_member_repeats_bit_for_bit() {
     assert!(e.contains("automatic method choice"), "{e}");
 }
 
+
+/// The oscillator, remembering the state of its last evaluation.
+#[derive(Debug)]
+struct Recording {
+    last: Vec<f64>,
+}
+
+impl OdeSystem for Recording {
+    type Failure = Infallible;
+    fn dim(&self) -> usize {
+        2
+    }
+    fn rhs(&mut self, _t: f64, y: &[f64], dydt: &mut [f64]) -> Result<(), RhsError<Infallible>> {
+        self.last = y.to_vec();
+        dydt[0] = y[1];
+        dydt[1] = -40.0 * y[0];
+        Ok(())
+    }
+}
+
+/// With the explicit member's stiffness probes (an evaluation after the new state's), the
+/// integrator still says truly whether the system's last evaluation was at the current state.
+#[test]
+fn last_evaluation_is_reported_truly_with_probes() {
+    let o = SolverOptions {
+        method: Method::Auto,
+        ..opts(Method::Auto, 1e-6)
+    };
+    let sys = Recording { last: Vec::new() };
+    let mut ig = Integrator::new(sys, 0.0, &[1.0, 0.0], o).unwrap();
+    let (mut current, mut stale) = (0, 0);
+    for k in 1..=400 {
+        ig.advance_to(0.01 * f64::from(k)).unwrap();
+        if ig.last_evaluation_is_current() {
+            assert_eq!(ig.system().last, ig.y(), "at step {k}");
+            current += 1;
+        } else {
+            stale += 1;
+        }
+    }
+    assert!(!ig.save().auto.unwrap().implicit, "the explicit member ran");
+    assert!(current > 0 && stale > 0, "both cases met: {current} current, {stale} stale");
+}
