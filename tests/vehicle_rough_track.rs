@@ -99,3 +99,67 @@ fn auto_on_rough_track_is_as_accurate_as_ros34pw2_for_less_work() {
     // ROS34PW2 also solves four linear systems per step: fewer evaluations alone is less work.
     assert!(auto.0 < ros.0, "{auto:?} against {ros:?}");
 }
+
+/// What bounds the explicit pair there: the dominant eigenvalue of the Jacobian on the
+/// designed straight at 120 km/h (finite differences, power iteration) is real and negative
+/// and its eigenvector the wheelsets' spin and longitudinal velocities — the longitudinal
+/// creep damping `2·f11·(r0²/I_yy + 1/m)/v` of the spin/slip motion.
+#[test]
+#[ignore = "a measurement (a 120 × 120 Jacobian and 400 power iterations)"]
+fn dominant_mode_at_120_kmh_is_the_longitudinal_creep_damping() {
+    use flexiloco::solver::OdeSystem;
+    use flexiloco::vehicle::layout::{self, DOF, STATES};
+    use flexiloco::vehicle::Model;
+    let mut track = TrackParams::curve_300m();
+    track.straight_length = 1120.0;
+    let cfg = VehicleConfig {
+        start: 20.0,
+        track,
+        speed: 120.0 / 3.6,
+        ..VehicleConfig::default()
+    };
+    let mut loco = Locomotive::new(cfg.clone()).unwrap();
+    loco.advance_to(1.0).unwrap();
+    let y = loco.state().to_vec();
+    let mut model = Model::new(&cfg).unwrap();
+    let n = STATES;
+    let (mut f0, mut f1, mut yp) = (vec![0.0; n], vec![0.0; n], y.clone());
+    model.rhs(1.0, &y, &mut f0).unwrap();
+    let mut j = vec![0.0; n * n];
+    for c in 0..n {
+        let d = 1e-7 * (1.0 + y[c].abs());
+        yp[c] = y[c] + d;
+        model.rhs(1.0, &yp, &mut f1).unwrap();
+        yp[c] = y[c];
+        for r in 0..n {
+            j[r * n + c] = (f1[r] - f0[r]) / d;
+        }
+    }
+    let mut v: Vec<f64> = (0..n).map(|i| 1.0 + (i % 5) as f64).collect();
+    let mut w = vec![0.0; n];
+    for _ in 0..400 {
+        for r in 0..n {
+            w[r] = (0..n).map(|c| j[r * n + c] * v[c]).sum();
+        }
+        let norm = w.iter().map(|x| x * x).sum::<f64>().sqrt();
+        v.iter_mut().zip(&w).for_each(|(a, b)| *a = b / norm);
+    }
+    for r in 0..n {
+        w[r] = (0..n).map(|c| j[r * n + c] * v[c]).sum();
+    }
+    let lambda: f64 = v.iter().zip(&w).map(|(a, b)| a * b).sum();
+    let residual = v.iter().zip(&w).map(|(a, b)| (b - lambda * a).powi(2)).sum::<f64>().sqrt();
+    // Share of the eigenvector in the wheelsets' longitudinal and spin velocities.
+    let share: f64 = (0..4)
+        .flat_map(|i| [0, 5].map(|k| v[DOF + layout::wheelset(i) + k].powi(2)))
+        .sum();
+    println!(
+        "dominant eigenvalue {lambda:.0} 1/s (residual {residual:.1}), {:.0} % of the \
+         eigenvector in the wheelsets' longitudinal and spin velocities; explicit \
+         Bogacki-Shampine 3(2) bound h <= 2.5/|lambda| = {:.2} ms",
+        100.0 * share,
+        2.5e3 / lambda.abs()
+    );
+    assert!(lambda < -1000.0 && residual < 0.01 * lambda.abs(), "{lambda} ± {residual}");
+    assert!(share > 0.9, "{share}");
+}

@@ -215,6 +215,17 @@
 //! 1.85 %, Q 2.33 % with ROS34PW2 (10 553 steps, 54 510 evaluations)
 //! (`cargo test --release --test vehicle_rough_track -- --ignored --nocapture`).
 //!
+//! The explicit pair's bound there is the longitudinal creep damping of the wheelsets'
+//! spin/slip motion, `2·f11·(r0²/I_yy + 1/m)/v`: the Jacobian's dominant eigenvalue on the
+//! designed straight at 120 km/h is −3 036 1/s, real, its eigenvector entirely in the
+//! wheelsets' longitudinal and spin velocities (same command), so Bogacki–Shampine 3(2) can
+//! take at most 2.5/3 036 = 0.82 ms. With about 3.8 evaluations per accepted step (the
+//! rejections at the stability bound included) of about 8 µs each, that caps the rough-track
+//! run near 30× real time, whatever the track model or the master; 50× needs evaluations
+//! about twice as cheap, or this mode and the next (the wheelsets' vertical motion on the
+//! Hertzian contact, |λ| ≈ 1 700 1/s) taken implicitly at less than the explicit pair's cost
+//! per step, where ROS34PW2 (whose own steps there are 0.55 ms, bounded by accuracy) is not.
+//!
 //! **Same physics.** `cargo xtask study` (12 cases, 5 ms communication steps) with ROS34PW2
 //! at rtol 1e-3 against the former Bogacki–Shampine 3(2) at 1e-4: largest differences of
 //! the quasi-static values 0.5 N in Y (Y32, no pads, I = 165 mm), 0.2 N in Q, 0.001 % in γ,
