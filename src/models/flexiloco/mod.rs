@@ -5,7 +5,7 @@
 //! time within the step ([`RailDisplacements`] with rates, evaluated at each right-hand
 //! side). What holding them costs is measured by `cargo xtask holding` and stated in
 //! `modelDescription/FlexiLoco.html` (e.g. 3 m wavelength at 120 km/h, 1 ms steps: wheel
-//! force errors of 80 % (Q) and 66 % (Y) held against 4.4 % and 1.2 % with derivatives).
+//! force errors of 80 % (Q) and 67 % (Y) held against 5.7 % and 1.8 % with derivatives).
 //! `rails.ramp` turns held rail inputs into a first-order hold for masters without
 //! derivatives (`Loco::first_order_hold`).
 
