@@ -22,7 +22,12 @@ fn run(interpolate: bool, rtol: f64) -> (Vec<[f64; 16]>, Vec<f64>, u64) {
         loco.advance_to(0.01 * f64::from(k)).unwrap();
         let o = loco.outputs();
         let mut f = [0.0; 16];
-        for (n, w) in o.wheelsets.iter().flat_map(|ws| ws.wheels.iter()).enumerate() {
+        for (n, w) in o
+            .wheelsets
+            .iter()
+            .flat_map(|ws| ws.wheels.iter())
+            .enumerate()
+        {
             f[2 * n] = w.y;
             f[2 * n + 1] = w.q;
         }
@@ -57,7 +62,10 @@ fn interpolated_outputs_are_as_accurate_as_landing_on_every_point() {
     // Both errors come from the tolerance (rtol 1e-3 on ~100 kN loads on a stiff contact);
     // the interpolant adds no error of a larger order.
     assert!(max_p < 2.0 * max_l && p99_p < 2.0 * p99_l);
-    assert!(max_l > 100.0, "the comparison resolves the tolerance's error");
+    assert!(
+        max_l > 100.0,
+        "the comparison resolves the tolerance's error"
+    );
     assert!(
         10 * steps_passing < 7 * steps_landing,
         "{steps_passing} steps against {steps_landing}"
@@ -69,5 +77,8 @@ fn interpolated_outputs_are_as_accurate_as_landing_on_every_point() {
         assert!((a - b).abs() < 1e-4, "s = {a} against {b} m");
     }
     let run_after = s_passing[799] - s_passing[499];
-    assert!((run_after - 3.0 * 70.0 / 3.6).abs() < 0.01, "{run_after} m in 3 s");
+    assert!(
+        (run_after - 3.0 * 70.0 / 3.6).abs() < 0.01,
+        "{run_after} m in 3 s"
+    );
 }

@@ -51,7 +51,13 @@ fn run(method: Method, rtol: f64) -> (Vec<[f64; 16]>, u64, u64) {
         loco.set_rails(rails);
         before = rails;
         let mut f = [0.0; 16];
-        for (n, w) in loco.outputs().wheelsets.iter().flat_map(|ws| ws.wheels.iter()).enumerate() {
+        for (n, w) in loco
+            .outputs()
+            .wheelsets
+            .iter()
+            .flat_map(|ws| ws.wheels.iter())
+            .enumerate()
+        {
             f[2 * n] = w.y;
             f[2 * n + 1] = w.q;
         }
@@ -73,7 +79,10 @@ fn relative_error(reference: &[[f64; 16]], x: &[[f64; 16]]) -> (f64, f64) {
             sums[2 * (c % 2) + 1] += (a[c] - mean).powi(2);
         }
     }
-    (100.0 * (sums[0] / sums[1]).sqrt(), 100.0 * (sums[2] / sums[3]).sqrt())
+    (
+        100.0 * (sums[0] / sums[1]).sqrt(),
+        100.0 * (sums[2] / sums[3]).sqrt(),
+    )
 }
 
 #[test]
@@ -95,7 +104,10 @@ fn auto_on_rough_track_is_as_accurate_as_ros34pw2_for_less_work() {
         rows.push((evaluations, ey, eq));
     }
     let (ros, auto) = (rows[0], rows[1]);
-    assert!(auto.1 < 1.2 * ros.1 && auto.2 < 1.2 * ros.2, "{auto:?} against {ros:?}");
+    assert!(
+        auto.1 < 1.2 * ros.1 && auto.2 < 1.2 * ros.2,
+        "{auto:?} against {ros:?}"
+    );
     // ROS34PW2 also solves four linear systems per step: fewer evaluations alone is less work.
     assert!(auto.0 < ros.0, "{auto:?} against {ros:?}");
 }
@@ -148,7 +160,12 @@ fn dominant_mode_at_120_kmh_is_the_longitudinal_creep_damping() {
         w[r] = (0..n).map(|c| j[r * n + c] * v[c]).sum();
     }
     let lambda: f64 = v.iter().zip(&w).map(|(a, b)| a * b).sum();
-    let residual = v.iter().zip(&w).map(|(a, b)| (b - lambda * a).powi(2)).sum::<f64>().sqrt();
+    let residual = v
+        .iter()
+        .zip(&w)
+        .map(|(a, b)| (b - lambda * a).powi(2))
+        .sum::<f64>()
+        .sqrt();
     // Share of the eigenvector in the wheelsets' longitudinal and spin velocities.
     let share: f64 = (0..4)
         .flat_map(|i| [0, 5].map(|k| v[DOF + layout::wheelset(i) + k].powi(2)))
@@ -160,6 +177,9 @@ fn dominant_mode_at_120_kmh_is_the_longitudinal_creep_damping() {
         100.0 * share,
         2.5e3 / lambda.abs()
     );
-    assert!(lambda < -1000.0 && residual < 0.01 * lambda.abs(), "{lambda} ± {residual}");
+    assert!(
+        lambda < -1000.0 && residual < 0.01 * lambda.abs(),
+        "{lambda} ± {residual}"
+    );
     assert!(share > 0.9, "{share}");
 }

@@ -125,7 +125,9 @@ pub struct Integrator<S: OdeSystem> {
     options: SolverOptions,
     scheme: Scheme,
     dim: usize,
-    t: f64,
+    /// The integrator's own time \[s\], `≥ t_out` (its last step may have gone past the
+    /// reported time).
+    t_step: f64,
     y: Vec<f64>,
     y_new: Vec<f64>,
     y_stage: Vec<f64>,
@@ -214,7 +216,7 @@ impl<S: OdeSystem> Integrator<S> {
             options,
             scheme,
             dim,
-            t: 0.0,
+            t_step: 0.0,
             y: vec![0.0; dim],
             y_new: vec![0.0; dim],
             y_stage: vec![0.0; dim],
@@ -323,14 +325,14 @@ impl<S: OdeSystem> Integrator<S> {
         }
         if !t.is_finite() {
             return Err(SolveError::InvalidTime {
-                t: self.t,
+                t: self.t_step,
                 requested: t,
             });
         }
         if let Some(index) = y.iter().position(|v| !v.is_finite()) {
             return Err(SolveError::NonFiniteInput { index });
         }
-        self.t = t;
+        self.t_step = t;
         self.t_out = t;
         self.y.copy_from_slice(y);
         self.prev.valid = false;
@@ -388,7 +390,7 @@ impl<S: OdeSystem> Integrator<S> {
     /// Makes stage 0 hold `f(t, y)`.
     fn ensure_derivative(&mut self) -> Result<(), SolveError<S::Failure>> {
         if !self.derivative_valid {
-            let t = self.t;
+            let t = self.t_step;
             self.eval(t, 0, Source::State)
                 .map_err(|e| system_error(t, e))?;
             self.check_derivative(t, 0)?;
@@ -414,7 +416,7 @@ impl<S: OdeSystem> Integrator<S> {
     /// and `y_stage` as scratch.
     fn initial_step(&mut self, t_end: f64) -> Result<f64, SolveError<S::Failure>> {
         let d = self.dim;
-        let span = t_end - self.t;
+        let span = t_end - self.t_step;
         let d0 = self.norm(&self.y);
         let d1 = self.norm(&self.k[..d]);
         let h0 = if d0 < 1e-5 || d1 < 1e-5 {
@@ -426,7 +428,7 @@ impl<S: OdeSystem> Integrator<S> {
         for i in 0..d {
             self.y_stage[i] = self.y[i] + h0 * self.k[i];
         }
-        let t1 = self.t + h0;
+        let t1 = self.t_step + h0;
         self.eval(t1, 1, Source::Stage)
             .map_err(|e| system_error(t1, e))?;
         self.check_derivative(t1, 1)?;

@@ -188,8 +188,19 @@ mod tests {
     fn proportional_band_below_the_threshold() {
         let c = AdhesionControl::new(AdhesionParams::default()).unwrap();
         // Band 2 % … 3 %: none at 2 %, half at 2.5 %, all at 3 % and above.
-        for (s, want) in [(0.0, 0.0), (0.02, 0.0), (0.025, 0.5), (0.0275, 0.75), (0.03, 1.0), (0.08, 1.0)] {
-            assert!((c.target(s) - want).abs() < 1e-12, "slip {s}: {}", c.target(s));
+        for (s, want) in [
+            (0.0, 0.0),
+            (0.02, 0.0),
+            (0.025, 0.5),
+            (0.0275, 0.75),
+            (0.03, 1.0),
+            (0.08, 1.0),
+        ] {
+            assert!(
+                (c.target(s) - want).abs() < 1e-12,
+                "slip {s}: {}",
+                c.target(s)
+            );
         }
         // At 2.5 % slip held the reduction settles at one half: growing with τ_cut from 0,
         // 0.5·(1 − e^-1) after 0.05 s; falling with τ_restore from 1, 0.5 + 0.5·e^-1 after

@@ -156,7 +156,9 @@ fn auto(x: &[f64], at: usize) -> Result<Option<AutoState>, String> {
     }
     let votes = x[at + 3];
     if !(votes >= 0.0 && votes.fract() == 0.0 && votes < 9.007_199_254_740_992e15) {
-        return Err(format!("FMU state: automatic-method votes = {votes} is not a count"));
+        return Err(format!(
+            "FMU state: automatic-method votes = {votes} is not a count"
+        ));
     }
     Ok(Some(AutoState {
         implicit: flag(x[at + 1], "implicit-member")?,

@@ -70,7 +70,11 @@ pub(crate) fn spectral_radius(j: &[f64], n: usize, a: &mut [f64], b: &mut [f64])
     a.iter_mut().for_each(|x| *x /= n0);
     for it in 0..WARM_UP + MEASURE {
         for (r, out) in b.iter_mut().enumerate() {
-            *out = j[r * n..(r + 1) * n].iter().zip(&*a).map(|(x, y)| x * y).sum();
+            *out = j[r * n..(r + 1) * n]
+                .iter()
+                .zip(&*a)
+                .map(|(x, y)| x * y)
+                .sum();
         }
         let nb = norm(b);
         if !(nb.is_finite() && nb > 0.0) {
@@ -91,8 +95,12 @@ impl<S: OdeSystem> Integrator<S> {
     pub(super) fn measure_stiffness(&mut self) {
         if let Some(auto) = self.auto.as_mut() {
             let lin = &mut self.linear;
-            auto.stiffness =
-                spectral_radius(&lin.jacobian, self.dim, &mut lin.scratch, &mut lin.perturbed);
+            auto.stiffness = spectral_radius(
+                &lin.jacobian,
+                self.dim,
+                &mut lin.scratch,
+                &mut lin.perturbed,
+            );
         }
     }
 
@@ -123,7 +131,7 @@ impl<S: OdeSystem> Integrator<S> {
         for (p, y) in self.y_stage.iter_mut().zip(&self.y_new) {
             *p = y + delta * *p / ne;
         }
-        let t1 = self.t + h;
+        let t1 = self.t_step + h;
         self.eval(t1, free, Source::Stage).ok()?;
         let fsal = self.fsal_slot;
         let (lo, hi) = self.k.split_at(free * d);

@@ -46,7 +46,7 @@ pub(crate) fn hermite_weights(theta: f64) -> [f64; 4] {
 impl<S: OdeSystem> Integrator<S> {
     /// Whether the last step went past [`Integrator::t`] (whose state is then interpolated).
     pub fn ahead(&self) -> bool {
-        self.t_out < self.t
+        self.t_out < self.t_step
     }
 
     /// Keeps `(t, y, f(t, y))` as the start of the step about to be accepted (dense output
@@ -54,7 +54,7 @@ impl<S: OdeSystem> Integrator<S> {
     pub(super) fn keep_previous(&mut self) {
         if self.options.interpolate {
             let d = self.dim;
-            self.prev.t = self.t;
+            self.prev.t = self.t_step;
             self.prev.y.copy_from_slice(&self.y);
             self.prev.f.copy_from_slice(&self.k[..d]);
             self.prev.valid = true;
@@ -63,8 +63,8 @@ impl<S: OdeSystem> Integrator<S> {
 
     /// Reports the state at `t_end` (inside the last step) in `y_out`.
     pub(super) fn interpolate_to(&mut self, t_end: f64) {
-        debug_assert!(self.prev.valid && self.prev.t <= t_end && t_end <= self.t);
-        let h = self.t - self.prev.t;
+        debug_assert!(self.prev.valid && self.prev.t <= t_end && t_end <= self.t_step);
+        let h = self.t_step - self.prev.t;
         let [a, b, c, e] = hermite_weights((t_end - self.prev.t) / h);
         let d = self.dim;
         let f = &self.k[..d];
@@ -79,7 +79,7 @@ impl<S: OdeSystem> Integrator<S> {
     /// step proposal stay).
     pub(super) fn rewind(&mut self) {
         if self.ahead() {
-            self.t = self.t_out;
+            self.t_step = self.t_out;
             std::mem::swap(&mut self.y, &mut self.y_out);
             self.prev.valid = false;
             self.derivative_valid = false;

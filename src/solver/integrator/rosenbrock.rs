@@ -54,7 +54,7 @@ impl<S: OdeSystem> Integrator<S> {
     /// Forward differences at `(t, y)` with stage 0 holding `f(t, y)`: column `j` from a
     /// perturbation `δ_j = √ε·max(|y_j|, atol_j/rtol)`.
     fn evaluate_jacobian(&mut self) -> Result<(), SolveError<S::Failure>> {
-        let (n, t) = (self.dim, self.t);
+        let (n, t) = (self.dim, self.t_step);
         let scale = f64::EPSILON.sqrt();
         let rt = self.options.rel_tolerance;
         self.y_stage.copy_from_slice(&self.y);
@@ -113,7 +113,7 @@ impl<S: OdeSystem> Integrator<S> {
             } else {
                 self.y_stage.copy_from_slice(&self.y);
                 combine_into(&mut self.y_stage, &self.k[n..slot * n], &tr.a[i][..i], 1.0);
-                let ts = self.t + tr.nodes[i] * h;
+                let ts = self.t_step + tr.nodes[i] * h;
                 match self.eval(ts, slot, Source::Stage) {
                     Ok(()) => {}
                     Err(RhsError::StepTooLarge(f)) => return Ok(Attempt::Retry(f)),
@@ -133,7 +133,7 @@ impl<S: OdeSystem> Integrator<S> {
         combine(&mut self.y_new, &self.y, us, &tr.m, 1.0);
         if let Some(index) = self.y_new.iter().position(|v| !v.is_finite()) {
             return Err(SolveError::NonFiniteState {
-                t: self.t + h,
+                t: self.t_step + h,
                 index,
             });
         }
@@ -145,7 +145,7 @@ impl<S: OdeSystem> Integrator<S> {
         };
         if err <= 1.0 {
             // The derivative at the new state (the next step's first stage) into slot 1.
-            let t1 = self.t + h;
+            let t1 = self.t_step + h;
             match self.eval(t1, 1, Source::New) {
                 Ok(()) => {}
                 Err(RhsError::StepTooLarge(f)) => return Ok(Attempt::Retry(f)),

@@ -8,7 +8,7 @@ impl<S: OdeSystem> Integrator<S> {
     pub fn save(&self) -> SolverState {
         let lin = &self.linear;
         SolverState {
-            t: self.t,
+            t: self.t_step,
             y: self.y.clone(),
             derivative: self.k[..self.dim].to_vec(),
             derivative_valid: self.derivative_valid,
@@ -111,10 +111,18 @@ impl<S: OdeSystem> Integrator<S> {
         }
         if let Some(a) = s.auto {
             if !(a.stiffness.is_finite() && a.stiffness >= 0.0) {
-                return Err(invalid("saved stiffness estimate", a.stiffness, "finite and >= 0"));
+                return Err(invalid(
+                    "saved stiffness estimate",
+                    a.stiffness,
+                    "finite and >= 0",
+                ));
             }
             if !(a.implicit_step.is_finite() && a.implicit_step >= 0.0) {
-                return Err(invalid("saved implicit step", a.implicit_step, "finite and >= 0 s"));
+                return Err(invalid(
+                    "saved implicit step",
+                    a.implicit_step,
+                    "finite and >= 0 s",
+                ));
             }
         }
         if s.derivative_valid {

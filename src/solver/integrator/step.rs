@@ -37,24 +37,23 @@ impl<S: OdeSystem> Integrator<S> {
         if t_end == self.t_out {
             return Ok(Stats::default());
         }
-        let dense =
-            self.options.interpolate && !self.touched && self.options.fixed_step.is_none();
+        let dense = self.options.interpolate && !self.touched && self.options.fixed_step.is_none();
         self.touched = false;
-        if dense && t_end <= self.t {
+        if dense && t_end <= self.t_step {
             self.interpolate_to(t_end);
             return Ok(Stats::default());
         }
         let before = self.stats;
         let result = self.step_to(t_end, dense);
         if result.is_err() || !self.ahead_of(t_end) {
-            self.t_out = self.t;
+            self.t_out = self.t_step;
         }
         result.map(|()| self.stats.since(&before))
     }
 
     /// Whether the integrator has stepped past `t_end` and reports the state there.
     fn ahead_of(&mut self, t_end: f64) -> bool {
-        if self.t > t_end {
+        if self.t_step > t_end {
             self.interpolate_to(t_end);
             true
         } else {
@@ -75,13 +74,16 @@ impl<S: OdeSystem> Integrator<S> {
             };
         }
         let mut steps = 0u64;
-        while self.t < t_end {
+        while self.t_step < t_end {
             if steps == self.options.max_steps {
-                return Err(SolveError::TooManySteps { t: self.t, steps });
+                return Err(SolveError::TooManySteps {
+                    t: self.t_step,
+                    steps,
+                });
             }
             steps += 1;
             // Take the rest when it is at most 1 % longer than the proposal (no sliver steps).
-            let remaining = t_end - self.t;
+            let remaining = t_end - self.t_step;
             let last = !dense && remaining <= 1.01 * self.h;
             let h = match self.scheme {
                 _ if last => remaining,
@@ -103,7 +105,7 @@ impl<S: OdeSystem> Integrator<S> {
             let attempt = match attempt {
                 // Beyond the target the system may fail where the target itself is fine
                 // (e.g. the end of the track): land on it instead.
-                Err(_) if dense && self.t + h > t_end => {
+                Err(_) if dense && self.t_step + h > t_end => {
                     dense = false;
                     continue;
                 }
@@ -113,7 +115,10 @@ impl<S: OdeSystem> Integrator<S> {
                 Attempt::Done(err) => err,
                 Attempt::Retry(failure) => {
                     self.reject(RETRY_SHRINK * h)
-                        .map_err(|_| SolveError::System { t: self.t, failure })?;
+                        .map_err(|_| SolveError::System {
+                            t: self.t_step,
+                            failure,
+                        })?;
                     continue;
                 }
                 Attempt::Singular => {
@@ -138,10 +143,10 @@ impl<S: OdeSystem> Integrator<S> {
         let (probed, explicit_stiffness) = self.probe_stiffness(h);
         self.stats.accepted += 1;
         self.keep_previous();
-        self.t = if last { t_end } else { self.t + h };
+        self.t_step = if last { t_end } else { self.t_step + h };
         std::mem::swap(&mut self.y, &mut self.y_new);
         self.k.copy_within(s * d..(s + 1) * d, 0); // first same as last
-        // The system's last evaluation is the new state's, unless a stiffness probe followed.
+                                                   // The system's last evaluation is the new state's, unless a stiffness probe followed.
         self.last_eval_current = !probed;
         if let Scheme::Rosenbrock(_) = self.scheme {
             self.linear.age += 1;
@@ -183,10 +188,10 @@ impl<S: OdeSystem> Integrator<S> {
         self.last_rejected = true;
         if self.options.fixed_step.is_some()
             || h_new < self.options.min_step
-            || self.t + h_new == self.t
+            || self.t_step + h_new == self.t_step
         {
             return Err(SolveError::StepSizeUnderflow {
-                t: self.t,
+                t: self.t_step,
                 h: h_new,
             });
         }
@@ -209,7 +214,7 @@ impl<S: OdeSystem> Integrator<S> {
                 &mut self.y_stage
             };
             combine(target, &self.y, &self.k, row, h);
-            let ts = self.t + tab.c[i] * h;
+            let ts = self.t_step + tab.c[i] * h;
             let source = if i == s - 1 {
                 Source::New
             } else {
@@ -224,7 +229,7 @@ impl<S: OdeSystem> Integrator<S> {
         }
         if let Some(index) = self.y_new.iter().position(|v| !v.is_finite()) {
             return Err(SolveError::NonFiniteState {
-                t: self.t + h,
+                t: self.t_step + h,
                 index,
             });
         }

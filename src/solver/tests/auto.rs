@@ -2,8 +2,8 @@
 //! with on stiff and non-stiff problems and on one that turns stiff, the work against either
 //! member alone, and snapshots taken while the explicit member is in use.
 
-use super::*;
 use super::stiff::ProtheroRobinson;
+use super::*;
 use crate::solver::integrator::spectral_radius;
 
 #[test]
@@ -26,7 +26,12 @@ fn spectral_radius_of_known_matrices() {
 
 /// Work of one run: evaluations plus solves counted as evaluations (one solve of these tiny
 /// systems costs less than one evaluation, so this favours the implicit member).
-fn run(system: impl OdeSystem, y0: &[f64], method: Method, t_end: f64) -> (Stats, Option<AutoState>) {
+fn run(
+    system: impl OdeSystem,
+    y0: &[f64],
+    method: Method,
+    t_end: f64,
+) -> (Stats, Option<AutoState>) {
     let o = SolverOptions {
         method,
         ..opts(method, 1e-6)
@@ -41,7 +46,10 @@ fn stiff_problem_stays_implicit() {
     let (auto, state) = run(ProtheroRobinson, &[1.0], Method::Auto, 1.0);
     let (ros, _) = run(ProtheroRobinson, &[1.0], Method::Ros34Pw2, 1.0);
     assert!(state.unwrap().implicit, "{state:?}");
-    assert_eq!(auto.accepted, ros.accepted, "the same steps as ROS34PW2 alone");
+    assert_eq!(
+        auto.accepted, ros.accepted,
+        "the same steps as ROS34PW2 alone"
+    );
 }
 
 #[test]
@@ -54,7 +62,10 @@ fn non_stiff_problem_goes_explicit_and_costs_less() {
     // Factorisations only in the first 20 (implicit) steps.
     assert!(auto.factorizations <= 12, "{auto:?}");
     // Fewer evaluations than ROS34PW2 alone, and no solves after the switch.
-    assert!(auto.rhs_evaluations < ros.rhs_evaluations, "{auto:?} against {ros:?}");
+    assert!(
+        auto.rhs_evaluations < ros.rhs_evaluations,
+        "{auto:?} against {ros:?}"
+    );
     assert!(
         auto.accepted > 10 * 20,
         "most steps explicit: {} accepted",
@@ -62,7 +73,11 @@ fn non_stiff_problem_goes_explicit_and_costs_less() {
     );
     assert!(ros.factorizations > auto.factorizations);
     // |λ| = ω for the oscillator.
-    assert!((state.stiffness - w).abs() < 0.05 * w, "{}", state.stiffness);
+    assert!(
+        (state.stiffness - w).abs() < 0.05 * w,
+        "{}",
+        state.stiffness
+    );
 }
 
 /// `y' = −λ(t)·(y − cos t) − sin t`, `y = cos t` from 1, with `λ` growing from 1 to 1e4
@@ -114,7 +129,10 @@ fn snapshot_with_the_explicit_member_repeats_bit_for_bit() {
             .collect::<Vec<_>>()
     };
     let first = trace(&mut ig);
-    assert!(first.last().unwrap().1.unwrap().implicit, "switched back within the trace");
+    assert!(
+        first.last().unwrap().1.unwrap().implicit,
+        "switched back within the trace"
+    );
     let mut other = Integrator::new(TurnsStiff, 0.0, &[1.0], o).unwrap();
     other.restore(&snap).unwrap();
     assert_eq!(trace(&mut other), first);
@@ -123,7 +141,6 @@ fn snapshot_with_the_explicit_member_repeats_bit_for_bit() {
     let e = ros.restore(&snap).unwrap_err().to_string();
     assert!(e.contains("automatic method choice"), "{e}");
 }
-
 
 /// The oscillator, remembering the state of its last evaluation.
 #[derive(Debug)]
@@ -165,5 +182,8 @@ fn last_evaluation_is_reported_truly_with_probes() {
         }
     }
     assert!(!ig.save().auto.unwrap().implicit, "the explicit member ran");
-    assert!(current > 0 && stale > 0, "both cases met: {current} current, {stale} stale");
+    assert!(
+        current > 0 && stale > 0,
+        "both cases met: {current} current, {stale} stale"
+    );
 }

@@ -41,7 +41,11 @@ fn interpolant_is_exact_for_a_cubic() {
             let t = 0.01 * f64::from(k);
             steps += ig.advance_to(t).unwrap().accepted;
             assert_eq!(ig.t(), t);
-            assert!((ig.y()[0] - t * t * t).abs() < 1e-14, "{method:?} t = {t}: {}", ig.y()[0]);
+            assert!(
+                (ig.y()[0] - t * t * t).abs() < 1e-14,
+                "{method:?} t = {t}: {}",
+                ig.y()[0]
+            );
         }
         assert!(steps < 50, "{method:?}: {steps} steps for 100 targets");
     }
@@ -138,7 +142,8 @@ fn snapshot_ahead_repeats_bit_for_bit() {
     let trace = |ig: &mut Integrator<ExpSin>| {
         (1..=50)
             .map(|j| {
-                ig.advance_to(snap.output_time + 0.013 * f64::from(j)).unwrap();
+                ig.advance_to(snap.output_time + 0.013 * f64::from(j))
+                    .unwrap();
                 ig.y()[0].to_bits()
             })
             .collect::<Vec<_>>()
@@ -183,5 +188,9 @@ fn failure_beyond_the_target_lands_on_it() {
     assert!(!ig.ahead());
     // Beyond 1.05 the failure is real: reported, the integrator stays where it was.
     let e = ig.advance_to(2.0).unwrap_err().to_string();
-    assert!(e.contains("lifted off") && ig.t() <= 1.05, "{e} at {}", ig.t());
+    assert!(
+        e.contains("lifted off") && ig.t() <= 1.05,
+        "{e} at {}",
+        ig.t()
+    );
 }
