@@ -109,7 +109,9 @@
 //! | ROS34PW2, 1e-3 / 1e-5 (default) | 18 (1) | 75 | 5 | 1.49 ms | 670× |
 //!
 //! 17× the former default (the explicit pair gains nothing from the looser tolerance: its
-//! step is the stability limit). Cost split of the ROS34PW2 second from the part benchmarks:
+//! step is the stability limit). With the dense output and the renewal rule below, the same
+//! second takes 16 steps (2 rejected), 70 evaluations and 8 factorisations, identically with
+//! ROS34PW2 and with the default automatic choice, which stays implicit in the arc. Cost split of the ROS34PW2 second from the part benchmarks:
 //! 75 evaluations × 9.4 µs = 0.70 ms (one evaluation: the four wheelsets' contact 3.8 µs, the
 //! two bogies' spring/pad assemblies 1.8 µs, the rest track queries, frame links and the other
 //! joint elements), 5 factorisations × 23.7 µs = 0.12 ms and 76 solves × 4.0 µs = 0.30 ms
