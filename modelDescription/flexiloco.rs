@@ -48,8 +48,8 @@ pub fn vehicle_default(name: &str) -> f64 {
 pub static SOLVER_METHOD: Enumeration = Enumeration {
     name: "SolverMethod",
     items: &[
-        ("ros34pw2", "Rosenbrock-W ROS34PW2 3(2), linearly implicit: no stability bound from the stiff wheel-rail modes (communication steps of 5 ms and longer)"),
-        ("bogackiShampine32", "explicit Bogacki-Shampine 3(2): steps near 1 ms bounded by stability, cheaper per step (communication steps of 1-2 ms)"),
+        ("ros34pw2", "Rosenbrock-W ROS34PW2 3(2), linearly implicit: no stability bound from the stiff wheel-rail modes"),
+        ("bogackiShampine32", "explicit Bogacki-Shampine 3(2): bounded by the stiff wheel-rail modes to steps near 1 ms, about half the work per step (pays where the motion needs such steps anyway, e.g. on irregular track)"),
         ("dormandPrince54", "explicit Dormand-Prince 5(4) (tight tolerances)"),
         ("auto", "ROS34PW2 where stiffness bounds the step, Bogacki-Shampine 3(2) where the motion needs steps short enough for it (e.g. on irregular track), switched by a stiffness estimate"),
     ],
