@@ -43,7 +43,8 @@ impl Joint {
     }
 
     /// Deflection `p_A − p_B` and its rate, in B's frame; zero in the nominal position on
-    /// straight track.
+    /// straight track. Inlined, so that a caller pays only for the components it reads.
+    #[inline(always)]
     pub fn delta(&self, kin: &Kin, link: &Link) -> PointMotion {
         let pa = link.to_b(&kin.m[self.a].point(self.ra));
         let pb = kin.m[self.b].point(self.rb);
@@ -54,6 +55,7 @@ impl Joint {
     }
 
     /// Applies the force `f` on A (B's axes) to A, and `−f` to B.
+    #[inline(always)]
     pub fn load(&self, loads: &mut Loads, link: &Link, f: [f64; 3]) {
         loads.add(self.b, self.rb, f.map(|c| -c));
         loads.add(self.a, self.ra, link.vector_to_a(f));

@@ -79,8 +79,7 @@ impl Model {
             let dv = j.delta(kin, link).v[2];
             j.load(loads, link, [0.0, 0.0, -sd.vertical * dv]);
         }
-        let dv = pivot.delta(kin, link).v[1];
-        pivot.load(loads, link, [0.0, -sd.lateral * dv, 0.0]);
+        pivot.load(loads, link, [0.0, -sd.lateral * d.v[1], 0.0]);
         // Yaw dampers (longitudinal, Maxwell element).
         let yd = self.p.yaw_damper;
         for (side, sy) in SIDE_Y.into_iter().enumerate() {
