@@ -178,22 +178,25 @@ impl Candidate {
 }
 
 impl WheelRail {
-    pub(crate) fn side_pose(
+    /// Poses of both wheels relative to their rails, `[right, left]` (one roll sine and
+    /// cosine for both).
+    pub(crate) fn side_poses(
         &self,
-        j: usize,
         pose: &WheelsetPose,
         rails: &RailDisplacement,
-    ) -> SidePose {
-        let m = SIDE[j];
+    ) -> [SidePose; 2] {
         let (sn, c) = pose.roll.sin_cos();
         let d = self.taping_offset;
-        let reference = [m * d * c + self.r0 * sn, m * d * sn - self.r0 * c];
-        SidePose {
-            u: m * (pose.y + reference[0] - rails.lateral[j]) - self.rail_offset,
-            w: self.z0 + pose.z + reference[1] - rails.vertical[j],
-            theta: m * pose.roll,
-            reference,
-        }
+        core::array::from_fn(|j| {
+            let m = SIDE[j];
+            let reference = [m * d * c + self.r0 * sn, m * d * sn - self.r0 * c];
+            SidePose {
+                u: m * (pose.y + reference[0] - rails.lateral[j]) - self.rail_offset,
+                w: self.z0 + pose.z + reference[1] - rails.vertical[j],
+                theta: m * pose.roll,
+                reference,
+            }
+        })
     }
 
     /// Closest approach in the tread and flange zones for a wheel at `(u, θ)`.
@@ -314,11 +317,11 @@ impl WheelRail {
     /// against). No heap allocation.
     pub fn search(&self, pose: &WheelsetPose, rails: &RailDisplacement) -> WheelsetContact {
         let mut out = WheelsetContact::default();
-        for (j, wheel) in out.wheels.iter_mut().enumerate() {
-            let p = self.side_pose(j, pose, rails);
+        let sides = self.side_poses(pose, rails);
+        for (j, (wheel, p)) in out.wheels.iter_mut().zip(&sides).enumerate() {
             let cands = self.candidates(p.u, p.theta);
             for (slot, cand) in wheel.points.iter_mut().zip(cands.iter()) {
-                *slot = cand.as_ref().map(|c| self.point(c, j, &p));
+                *slot = cand.as_ref().map(|c| self.point(c, j, p));
             }
         }
         out

@@ -99,9 +99,7 @@ impl ContactTable {
             0.05,
             "must be within 1e-5 … 0.05 rad",
         )?;
-        let centre = pair
-            .side_pose(1, &WheelsetPose::default(), &RailDisplacement::default())
-            .u;
+        let centre = pair.side_poses(&WheelsetPose::default(), &RailDisplacement::default())[1].u;
         // Odd node counts: the centred pose is a node.
         let (hu, ht) = ((lr / ls).ceil() as usize, (rr / rs).ceil() as usize);
         let (nu, nt) = (2 * hu + 1, 2 * ht + 1);
@@ -187,34 +185,36 @@ impl ContactTable {
             if self.nt > 1 { qt - it as f64 } else { 0.0 },
         );
         let dt_idx = usize::from(self.nt > 1);
-        let corner = |a: usize, b: usize| self.node(iu + a, it + b * dt_idx);
+        let node = |a: usize, b: usize| self.node(iu + a, it + b * dt_idx);
+        // Corners (0, 0), (1, 0), (0, 1), (1, 1), each looked up once for both zones.
+        let corners = [node(0, 0), node(1, 0), node(0, 1), node(1, 1)];
         let weights = [
-            (0, 0, (1.0 - wu) * (1.0 - wt)),
-            (1, 0, wu * (1.0 - wt)),
-            (0, 1, (1.0 - wu) * wt),
-            (1, 1, wu * wt),
+            (1.0 - wu) * (1.0 - wt),
+            wu * (1.0 - wt),
+            (1.0 - wu) * wt,
+            wu * wt,
         ];
         let penetrates = |gap0: f64| touching.is_none_or(|w| w + gap0 < 0.0);
         let mut out = [None, None];
         for (zone, slot) in out.iter_mut().enumerate() {
-            let values = weights.map(|(a, b, w)| (corner(a, b)[zone].as_ref(), w));
-            if values.iter().all(|(v, _)| v.is_some()) {
-                let gap0: f64 = values
-                    .iter()
-                    .map(|(v, w)| w * v.map_or(0.0, |v| v[0]))
-                    .sum();
+            let [c00, c10, c01, c11] = corners;
+            if let [Some(v00), Some(v10), Some(v01), Some(v11)] =
+                [&c00[zone], &c10[zone], &c01[zone], &c11[zone]]
+            {
+                let values = [v00, v10, v01, v11];
+                let gap0: f64 = values.iter().zip(weights).map(|(v, w)| w * v[0]).sum();
                 if !penetrates(gap0) {
                     continue;
                 }
                 let mut acc = [0.0; CANDIDATE_VALUES];
-                for (v, w) in values {
-                    for (x, y) in acc.iter_mut().zip(v.iter().flat_map(|v| v.iter())) {
+                for (v, w) in values.iter().zip(weights) {
+                    for (x, y) in acc.iter_mut().zip(v.iter()) {
                         *x += w * y;
                     }
                 }
                 *slot = Some(Candidate::from_array(&acc));
             } else {
-                let near = corner(usize::from(wu >= 0.5), usize::from(wt >= 0.5));
+                let near = corners[usize::from(wu >= 0.5) + 2 * usize::from(wt >= 0.5)];
                 *slot = near[zone]
                     .as_ref()
                     .filter(|v| penetrates(v[0]))
@@ -242,11 +242,11 @@ impl ContactTable {
         touching: bool,
     ) -> Result<WheelsetContact, ContactError> {
         let mut out = WheelsetContact::default();
-        for (j, wheel) in out.wheels.iter_mut().enumerate() {
-            let p = self.pair.side_pose(j, pose, rails);
+        let sides = self.pair.side_poses(pose, rails);
+        for (j, (wheel, p)) in out.wheels.iter_mut().zip(&sides).enumerate() {
             let cands = self.interpolate(p.u, p.theta, touching.then_some(p.w))?;
             for (slot, c) in wheel.points.iter_mut().zip(cands.iter()) {
-                *slot = c.as_ref().map(|c| self.pair.point(c, j, &p));
+                *slot = c.as_ref().map(|c| self.pair.point(c, j, p));
             }
         }
         Ok(out)
