@@ -222,9 +222,12 @@
 //! designed straight at 120 km/h is −3 036 1/s, real, its eigenvector entirely in the
 //! wheelsets' longitudinal and spin velocities (same command), so Bogacki–Shampine 3(2) can
 //! take at most 2.5/3 036 = 0.82 ms. With about 3.8 evaluations per accepted step (the
-//! rejections at the stability bound included) of about 8 µs each, that caps the rough-track
-//! run near 30× real time, whatever the track model or the master; 50× needs evaluations
-//! about twice as cheap, or this mode and the next (the wheelsets' vertical motion on the
+//! rejections at the stability bound included) of 5.7 µs each (`cargo bench --bench vehicle
+//! -- rhs`; 7.1 µs before the joints' kinematics were inlined and the contact table's corner
+//! nodes shared by both zones, bit-identical) and the integrator's own work, the rough-track
+//! run reaches 26–28× real time Rust side (23–27× before), whatever the track model or the
+//! master; 50× needs evaluations about twice as cheap again, or this mode and the next (the
+//! wheelsets' vertical motion on the
 //! Hertzian contact, |λ| ≈ 1 700 1/s) taken implicitly at less than the explicit pair's cost
 //! per step, where ROS34PW2 (whose own steps there are 0.55 ms, bounded by accuracy) is not.
 //!
