@@ -4,7 +4,11 @@
 //! whose steps land on every communication point, with far fewer steps; a speed change
 //! mid-run takes effect at the communication point in both.
 
+#[path = "common/wheel_forces.rs"]
+mod wheel_forces;
+
 use flexiloco::vehicle::{Locomotive, VehicleConfig};
+use wheel_forces::wheel_forces;
 
 /// Y and Q of the eight wheels and the distance, reported every 10 ms up to 8 s, and the
 /// steps; the speed goes to 70 km/h at 5 s.
@@ -21,17 +25,7 @@ fn run(interpolate: bool, rtol: f64) -> (Vec<[f64; 16]>, Vec<f64>, u64) {
         }
         loco.advance_to(0.01 * f64::from(k)).unwrap();
         let o = loco.outputs();
-        let mut f = [0.0; 16];
-        for (n, w) in o
-            .wheelsets
-            .iter()
-            .flat_map(|ws| ws.wheels.iter())
-            .enumerate()
-        {
-            f[2 * n] = w.y;
-            f[2 * n + 1] = w.q;
-        }
-        forces.push(f);
+        forces.push(wheel_forces(o));
         s.push(o.s);
     }
     (forces, s, loco.outputs().solver_steps)

@@ -5,10 +5,14 @@
 //! the test command; run it with
 //! `cargo test --release --test vehicle_rough_track -- --ignored --nocapture`.
 
+#[path = "common/wheel_forces.rs"]
+mod wheel_forces;
+
 use flexiloco::solver::Method;
 use flexiloco::track::irregularity::{FadeIn, SyntheticParams, TrackIrregularity};
 use flexiloco::track::{RailDisplacements, TrackParams};
 use flexiloco::vehicle::{Locomotive, VehicleConfig};
+use wheel_forces::wheel_forces;
 
 const STEP: f64 = 0.01;
 const END: f64 = 6.0;
@@ -50,18 +54,7 @@ fn run(method: Method, rtol: f64) -> (Vec<[f64; 16]>, u64, u64) {
         rails.settle(loco.time());
         loco.set_rails(rails);
         before = rails;
-        let mut f = [0.0; 16];
-        for (n, w) in loco
-            .outputs()
-            .wheelsets
-            .iter()
-            .flat_map(|ws| ws.wheels.iter())
-            .enumerate()
-        {
-            f[2 * n] = w.y;
-            f[2 * n + 1] = w.q;
-        }
-        out.push(f);
+        out.push(wheel_forces(loco.outputs()));
     }
     let o = loco.outputs();
     (out, o.rhs_evaluations, o.solver_steps)
