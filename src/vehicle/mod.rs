@@ -126,8 +126,9 @@
 //! over these. No single local hot spot remains.
 //!
 //! **Through the curve entry and in co-simulation** (the FMU's default experiment: 20 s from
-//! 20 m before the transition at 60 km/h, Rust side, `advance_to` every 10 ms). Landing on
-//! every communication point (`solver.interpolate = false`): 3 771 steps, 17 960
+//! 20 m before the transition at 60 km/h, Rust side, `advance_to` every 10 ms; a one-off
+//! timing loop over `Locomotive`, not kept as a command: `cargo xtask bench` below is).
+//! Landing on every communication point (`solver.interpolate = false`): 3 771 steps, 17 960
 //! evaluations, 0.21 s (97×); with Bogacki–Shampine 3(2) at the former default 1.26 s (16×).
 //! With the dense output (`solver.interpolate = true`, the default; [`crate::solver`]): the
 //! steps run past the communication points and the state there is interpolated, 1 620 steps,
@@ -176,7 +177,8 @@
 //! integrator step (2 000 of the 3 771), which the dense output removes.
 //!
 //! **On irregular track** (1 km straight, ERRI B176 high level, 120 km/h, rail inputs held
-//! first-order over 10 ms communication steps, Rust side, release, machine load about 2): the
+//! first-order over 10 ms communication steps, Rust side, release, machine load about 2; a
+//! one-off loop over `Locomotive` like `tests/vehicle_rough_track.rs`'s, timed): the
 //! designed track takes one step per communication step (100 per simulated second); the
 //! irregularities at full size 1 786 steps/s (7.6× real time), scaled to 1 % (amplitudes
 //! 10–20 µm) 364 steps/s (46×). A C¹ interpolation of the contact table, tried — a
