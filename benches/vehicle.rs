@@ -23,6 +23,9 @@
 //!   suspension part). The integrator's own cost is the second's median minus evaluations ×
 //!   the rhs median.
 
+#[path = "../tests/common/jacobian.rs"]
+mod jacobian;
+
 use criterion::{criterion_group, criterion_main, Criterion};
 use flexiloco::contact::{ContactTable, RailDisplacement, Running, WheelsetPose, WheelsetRates};
 use flexiloco::solver::linalg::{IterationMatrix, Lu};
@@ -31,6 +34,7 @@ use flexiloco::suspension::{BogiePose, BogieSecondary};
 use flexiloco::track::{Track, TrackParams};
 use flexiloco::vehicle::layout::{self, DOF, STATES};
 use flexiloco::vehicle::{Locomotive, Model, VehicleConfig};
+use jacobian::jacobian;
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -171,25 +175,6 @@ fn bench(c: &mut Criterion) {
         })
     });
     group.finish();
-}
-
-/// Forward-difference Jacobian, row-major.
-fn jacobian(model: &mut Model, t: f64, y: &[f64]) -> Vec<f64> {
-    let n = y.len();
-    let (mut f0, mut f1) = (vec![0.0; n], vec![0.0; n]);
-    model.rhs(t, y, &mut f0).unwrap();
-    let mut jac = vec![0.0; n * n];
-    let mut yp = y.to_vec();
-    for j in 0..n {
-        let d = 1e-8 * y[j].abs().max(1e-2);
-        yp[j] = y[j] + d;
-        model.rhs(t, &yp, &mut f1).unwrap();
-        yp[j] = y[j];
-        for i in 0..n {
-            jac[i * n + j] = (f1[i] - f0[i]) / d;
-        }
-    }
-    jac
 }
 
 /// What `Locomotive::new` (the FMU's instantiation and initialisation) costs, and its parts.

@@ -5,6 +5,8 @@
 //! the test command; run it with
 //! `cargo test --release --test vehicle_rough_track -- --ignored --nocapture`.
 
+#[path = "common/jacobian.rs"]
+mod jacobian;
 #[path = "common/wheel_forces.rs"]
 mod wheel_forces;
 
@@ -12,6 +14,7 @@ use flexiloco::solver::Method;
 use flexiloco::track::irregularity::{FadeIn, SyntheticParams, TrackIrregularity};
 use flexiloco::track::{RailDisplacements, TrackParams};
 use flexiloco::vehicle::{Locomotive, VehicleConfig};
+use jacobian::jacobian;
 use wheel_forces::wheel_forces;
 
 const STEP: f64 = 0.01;
@@ -112,7 +115,6 @@ fn auto_on_rough_track_is_as_accurate_as_ros34pw2_for_less_work() {
 #[test]
 #[ignore = "a measurement (a 120 × 120 Jacobian and 400 power iterations)"]
 fn dominant_mode_at_120_kmh_is_the_longitudinal_creep_damping() {
-    use flexiloco::solver::OdeSystem;
     use flexiloco::vehicle::layout::{self, DOF, STATES};
     use flexiloco::vehicle::Model;
     let mut track = TrackParams::curve_300m();
@@ -126,20 +128,8 @@ fn dominant_mode_at_120_kmh_is_the_longitudinal_creep_damping() {
     let mut loco = Locomotive::new(cfg.clone()).unwrap();
     loco.advance_to(1.0).unwrap();
     let y = loco.state().to_vec();
-    let mut model = Model::new(&cfg).unwrap();
     let n = STATES;
-    let (mut f0, mut f1, mut yp) = (vec![0.0; n], vec![0.0; n], y.clone());
-    model.rhs(1.0, &y, &mut f0).unwrap();
-    let mut j = vec![0.0; n * n];
-    for c in 0..n {
-        let d = 1e-7 * (1.0 + y[c].abs());
-        yp[c] = y[c] + d;
-        model.rhs(1.0, &yp, &mut f1).unwrap();
-        yp[c] = y[c];
-        for r in 0..n {
-            j[r * n + c] = (f1[r] - f0[r]) / d;
-        }
-    }
+    let j = jacobian(&mut Model::new(&cfg).unwrap(), 1.0, &y);
     let mut v: Vec<f64> = (0..n).map(|i| 1.0 + (i % 5) as f64).collect();
     let mut w = vec![0.0; n];
     for _ in 0..400 {

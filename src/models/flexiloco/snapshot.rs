@@ -98,6 +98,17 @@ pub fn unflatten(x: &[f64], states: usize) -> Result<Snapshot, String> {
             Err(format!("FMU state: {what} = {v} is not a count"))
         }
     };
+    let at = dense + DENSE;
+    let auto = if flag(at, "automatic-method")? {
+        Some(AutoState {
+            implicit: flag(at + 1, "implicit-member")?,
+            stiffness: x[at + 2],
+            votes: count(at + 3, "automatic-method votes")?,
+            implicit_step: x[at + 4],
+        })
+    } else {
+        None
+    };
     let previous = if flag(dense + 3, "previous-step")? {
         x[dense + DENSE + AUTO..want].to_vec()
     } else {
@@ -132,7 +143,7 @@ pub fn unflatten(x: &[f64], states: usize) -> Result<Snapshot, String> {
             previous_time: x[dense + 1],
             previous,
             system_changed: flag(dense + 2, "system-changed")?,
-            auto: auto(x, dense + DENSE)?,
+            auto,
         },
         inputs: Inputs {
             v: x[8],
@@ -142,30 +153,6 @@ pub fn unflatten(x: &[f64], states: usize) -> Result<Snapshot, String> {
             rails,
         },
     })
-}
-
-/// The automatic method choice stored from `at` (see the layout).
-fn auto(x: &[f64], at: usize) -> Result<Option<AutoState>, String> {
-    let flag = |v: f64, what: &str| match v {
-        0.0 => Ok(false),
-        1.0 => Ok(true),
-        v => Err(format!("FMU state: {what} flag is {v}, not 0 or 1")),
-    };
-    if !flag(x[at], "automatic-method")? {
-        return Ok(None);
-    }
-    let votes = x[at + 3];
-    if !(votes >= 0.0 && votes.fract() == 0.0 && votes < 9.007_199_254_740_992e15) {
-        return Err(format!(
-            "FMU state: automatic-method votes = {votes} is not a count"
-        ));
-    }
-    Ok(Some(AutoState {
-        implicit: flag(x[at + 1], "implicit-member")?,
-        stiffness: x[at + 2],
-        votes: votes as u64,
-        implicit_step: x[at + 4],
-    }))
 }
 
 #[cfg(test)]

@@ -161,9 +161,7 @@ impl<S: OdeSystem> Integrator<S> {
                     implicit_step: h,
                     ..*auto
                 };
-                let tab = Method::auto_explicit();
-                self.scheme = Scheme::Explicit(tab);
-                self.fsal_slot = tab.stages() - 1;
+                self.apply_member();
             }
         } else {
             let Some(rho) = explicit else {
@@ -179,13 +177,12 @@ impl<S: OdeSystem> Integrator<S> {
             if auto.votes >= TO_IMPLICIT {
                 auto.implicit = true;
                 auto.votes = 0;
-                self.scheme = Scheme::Rosenbrock(ROS34PW2.transformed());
-                self.fsal_slot = 1;
+                self.apply_member();
             }
         }
     }
 
-    /// The member a restored [`AutoState`] names.
+    /// The member the [`AutoState`] names (after a switch or a restore).
     pub(super) fn apply_member(&mut self) {
         if let Some(auto) = self.auto {
             if auto.implicit {

@@ -45,20 +45,12 @@ impl<S: OdeSystem> Integrator<S> {
         }
         let before = self.stats;
         let result = self.step_to(t_end, dense);
-        if result.is_err() || !self.ahead_of(t_end) {
+        if result.is_ok() && self.t_step > t_end {
+            self.interpolate_to(t_end);
+        } else {
             self.t_out = self.t_step;
         }
         result.map(|()| self.stats.since(&before))
-    }
-
-    /// Whether the integrator has stepped past `t_end` and reports the state there.
-    fn ahead_of(&mut self, t_end: f64) -> bool {
-        if self.t_step > t_end {
-            self.interpolate_to(t_end);
-            true
-        } else {
-            false
-        }
     }
 
     /// Steps until `t ≥ t_end`: landing on `t_end` exactly, or with `dense` in the steps'
