@@ -1,8 +1,10 @@
-//! The automatic method choice on rough track, against a tight-tolerance reference: 1 km of
-//! straight with ERRI B176 high-level irregularities at 120 km/h (the SSP system's default
-//! experiment, Rust side), rail inputs moved linearly over 10 ms communication steps as
-//! FlexiLoco's `rails.ramp` does. A measurement of several seconds in release, so ignored by
-//! the test command; run it with
+//! The integrators on rough track, against tight-tolerance references: 1 km of straight with
+//! ERRI B176 high-level irregularities at 120 km/h (the SSP system's default experiment, Rust
+//! side), rail inputs moved linearly over 10 ms communication steps as FlexiLoco's
+//! `rails.ramp` does. The automatic choice against ROS34PW2, the dominant eigenvalue, and the
+//! evaluations per simulated second every method needs against the budget of 50× real time
+//! for the coupled system. Measurements of several seconds in release, so ignored by the test
+//! command; run them with
 //! `cargo test --release --test vehicle_rough_track -- --ignored --nocapture`.
 
 #[path = "common/jacobian.rs"]
@@ -20,8 +22,30 @@ use wheel_forces::wheel_forces;
 const STEP: f64 = 0.01;
 const END: f64 = 6.0;
 
+/// How a run integrates: the method, its tolerances and a factor on the wheelsets' spin
+/// inertia (1: the default vehicle).
+#[derive(Clone, Copy)]
+struct Case {
+    method: Method,
+    rtol: f64,
+    atol: f64,
+    spin_inertia: f64,
+}
+
+impl Case {
+    /// `method` at `rtol` with atol = rtol/100 (the defaults' ratio), the default vehicle.
+    fn new(method: Method, rtol: f64) -> Self {
+        Case {
+            method,
+            rtol,
+            atol: 1e-2 * rtol,
+            spin_inertia: 1.0,
+        }
+    }
+}
+
 /// Y and Q of the eight wheels every communication step, and the evaluations spent.
-fn run(method: Method, rtol: f64) -> (Vec<[f64; 16]>, u64, u64) {
+fn run(case: Case) -> (Vec<[f64; 16]>, u64, u64) {
     let mut track = TrackParams::curve_300m();
     track.straight_length = 1120.0;
     let mut cfg = VehicleConfig {
@@ -30,9 +54,10 @@ fn run(method: Method, rtol: f64) -> (Vec<[f64; 16]>, u64, u64) {
         speed: 120.0 / 3.6,
         ..VehicleConfig::default()
     };
-    cfg.solver.method = method;
-    cfg.solver.rel_tolerance = rtol;
-    cfg.solver.abs_tolerance = 1e-2 * rtol;
+    cfg.solver.method = case.method;
+    cfg.solver.rel_tolerance = case.rtol;
+    cfg.solver.abs_tolerance = case.atol;
+    cfg.params.wheelset.iyy *= case.spin_inertia;
     let mut loco = Locomotive::new(cfg).unwrap();
     let axles = [5.6, 3.1, -3.1, -5.6];
     let track = TrackIrregularity::synthetic(&SyntheticParams::default(), axles)
@@ -84,14 +109,14 @@ fn relative_error(reference: &[[f64; 16]], x: &[[f64; 16]]) -> (f64, f64) {
 #[test]
 #[ignore = "a measurement of several seconds in release"]
 fn auto_on_rough_track_is_as_accurate_as_ros34pw2_for_less_work() {
-    let (reference, ..) = run(Method::Ros34Pw2, 1e-6);
+    let (reference, ..) = run(Case::new(Method::Ros34Pw2, 1e-6));
     let mut rows = Vec::new();
     for (name, method) in [
         ("ros34pw2", Method::Ros34Pw2),
         ("auto", Method::Auto),
         ("bogackiShampine32", Method::BogackiShampine32),
     ] {
-        let (x, evaluations, steps) = run(method, 1e-3);
+        let (x, evaluations, steps) = run(Case::new(method, 1e-3));
         let (ey, eq) = relative_error(&reference, &x);
         println!(
             "{name}: {steps} steps, {evaluations} evaluations; RMS error / RMS variation \
@@ -106,6 +131,74 @@ fn auto_on_rough_track_is_as_accurate_as_ros34pw2_for_less_work() {
     );
     // ROS34PW2 also solves four linear systems per step: fewer evaluations alone is less work.
     assert!(auto.0 < ros.0, "{auto:?} against {ros:?}");
+}
+
+/// Evaluations per simulated second that 50× real time leaves FlexiLoco on this track:
+/// `cargo xtask cosim --bench` measures the other two FMUs with libcosim's overhead at
+/// 2.0 ms per simulated second at 10 ms, which leaves FlexiLoco 18 ms; at the 5.76 µs of one
+/// evaluation alone (`cargo bench --bench vehicle -- rhs`, no integrator work counted) that
+/// is 3 100 evaluations.
+const BUDGET: f64 = 3100.0;
+
+/// What each method needs on this track, at the default tolerances and at a 100× looser
+/// absolute tolerance, with the default vehicle and with its stiffest mode softened (the
+/// wheelsets' spin inertia ×10 divides the spin creep damping's eigenvalue by 3.5): the
+/// evaluations per simulated second and the wheel forces' error against a reference at
+/// rtol 1e-6 of the same vehicle. None stays inside [`BUDGET`], neither at the default's
+/// accuracy (errors up to 2.5 %) nor at errors up to 20 %.
+#[test]
+#[ignore = "a measurement of about 15 s in release"]
+fn no_method_reaches_the_evaluation_budget_of_50x_at_a_usable_accuracy() {
+    let reference = [1.0, 10.0].map(|spin_inertia| {
+        run(Case {
+            spin_inertia,
+            ..Case::new(Method::Ros34Pw2, 1e-6)
+        })
+        .0
+    });
+    let methods = [
+        ("auto", Method::Auto),
+        ("bogackiShampine32", Method::BogackiShampine32),
+        ("dormandPrince54", Method::DormandPrince54),
+        ("ros34pw2", Method::Ros34Pw2),
+    ];
+    // (largest of the Y and Q errors [%], evaluations per simulated second)
+    let mut rows = Vec::new();
+    for (r, spin_inertia) in [(0, 1.0), (1, 10.0)] {
+        for atol in [1e-5, 1e-3] {
+            for (name, method) in methods {
+                let case = Case {
+                    atol,
+                    spin_inertia,
+                    ..Case::new(method, 1e-3)
+                };
+                let (x, evaluations, steps) = run(case);
+                let (ey, eq) = relative_error(&reference[r], &x);
+                let per_second = evaluations as f64 / END;
+                println!(
+                    "spin inertia x{spin_inertia}, atol {atol:.0e}, {name}: {steps} steps, \
+                     {per_second:.0} evaluations per simulated second; RMS error / RMS \
+                     variation Y {ey:.2} %, Q {eq:.2} %"
+                );
+                rows.push((ey.max(eq), per_second));
+            }
+        }
+    }
+    for limit in [2.5, 20.0] {
+        let least = rows
+            .iter()
+            .filter(|(e, _)| *e <= limit)
+            .map(|(_, n)| *n)
+            .fold(f64::INFINITY, f64::min);
+        println!(
+            "errors up to {limit} %: at least {least:.0} evaluations per simulated second \
+             (budget of 50x: {BUDGET:.0})"
+        );
+        assert!(
+            least > BUDGET,
+            "{least} evaluations per second at {limit} %"
+        );
+    }
 }
 
 /// What bounds the explicit pair there: the dominant eigenvalue of the Jacobian on the

@@ -233,6 +233,29 @@
 //! Hertzian contact, |λ| ≈ 1 700 1/s) taken implicitly at less than the explicit pair's cost
 //! per step, where ROS34PW2 (whose own steps there are 0.55 ms, bounded by accuracy) is not.
 //!
+//! **An implicit treatment of these modes would not reach it either.** Softening that mode (the wheelsets' spin
+//! inertia ×10 divides its eigenvalue by 3.5) frees the explicit pair from it, but its steps
+//! then follow the accuracy it has to keep: Bogacki–Shampine 3(2) needs 4 270 evaluations
+//! per simulated second on the rough track instead of 4 683, at an error of 1.02 % / 2.15 %
+//! (Y / Q, RMS error over RMS variation against a reference at rtol 1e-6); Dormand–Prince
+//! 5(4) 5 328 at 0.63 % / 1.47 %; ROS34PW2, implicit in every mode, 8 909 at 2.27 % / 3.22 %.
+//! At a 100× looser absolute tolerance the fewest is 3 543 (Bogacki–Shampine 3(2), 3.32 % /
+//! 6.47 %), and the errors of the others grow to 12–37 %. So an implicit treatment of the
+//! stiff modes, however cheap, leaves at least about 4 000 evaluations per simulated second
+//! at the accuracy the default tolerances give (`cargo test --release --test
+//! vehicle_rough_track -- --ignored --nocapture no_method`). 50× real time for the
+//! coupled system leaves FlexiLoco 18 ms per simulated second (the track and traction FMUs
+//! with libcosim cost 2.0 ms, `cargo xtask cosim --bench`), which at 5.76 µs per evaluation
+//! is 3 100 evaluations: the evaluation itself would have to be 1.5× cheaper at the
+//! default accuracy (4 683 evaluations per simulated second with the explicit pair, 4 803
+//! with the automatic choice), or 1.15× at the 100× looser tolerance whose errors are four
+//! times the default's, before counting the integrator's own work. Inside an
+//! evaluation on that track (callgrind over 8 s, inclusive, without the 11 % the lazy
+//! tables spent filling nodes) the eight spring/pad assemblies take 27 %, the four
+//! wheelsets' contact 36 % (table lookup and interpolation 16 %, normal and creep forces
+//! 20 %), the bodies' kinematics 11 %, the accelerations 8 % and the track queries 7 %;
+//! libm's sin/cos, hypot, atan and atan2 (about a quarter) are spread over all of them.
+//!
 //! **Same physics.** `cargo xtask study` (12 cases, 5 ms communication steps) with ROS34PW2
 //! at rtol 1e-3 against the former Bogacki–Shampine 3(2) at 1e-4: largest differences of
 //! the quasi-static values 0.5 N in Y (Y32, no pads, I = 165 mm), 0.2 N in Q, 0.001 % in γ,

@@ -14,7 +14,9 @@ timed apart from the rest:
 * FlexiLoco alone in libcosim with the same parameters (what the coupling adds is the
   difference);
 * LinearOscillator alone at 1 ms: its wall time per step is libcosim's per-step overhead for
-  one FMU (set inputs, doStep, get outputs through FMI Library, algorithm bookkeeping).
+  one FMU (set inputs, doStep, get outputs through FMI Library, algorithm bookkeeping);
+* TrackIrregularity and TractionDrive alone at 10 ms with the archive's values: what the
+  coupled system spends outside FlexiLoco, and so what 50x real time leaves for FlexiLoco.
 """
 
 import json
@@ -66,8 +68,21 @@ def main(archive, loco, oscillator):
           f"{per_step * 1e6:.1f} µs per step (caps 1 ms stepping at "
           f"{1e-3 / per_step:.0f}x real time)")
     with ssp.read(archive) as system:
-        loco_values = {k: v for k, (kind, v) in system.components["loco"].values.items()
-                       if kind == "Real"}
+        reals = {name: {k: v for k, (kind, v) in c.values.items() if kind == "Real"}
+                 for name, c in system.components.items()}
+        loco_values = reals["loco"]
+        # The other two components alone at 10 ms, with the archive's Real values: what the
+        # coupled system spends outside FlexiLoco (each includes libcosim's step overhead).
+        others = 0.0
+        for name in ("track", "drive"):
+            c = system.components[name]
+            _, w = timed(alone(str(c.source), name, 1e-2, reals[name]), 1e-2)
+            per = w / (round(STOP / 1e-2) - 1)
+            others += per
+            print(f"  {c.source.stem} alone, 10 ms: {per * 1e6:.1f} µs per step")
+    print(f"  at 10 ms the two cost {others / 1e-2 * 1e3:.1f} ms per simulated second with "
+          f"libcosim's overhead for them; 50x real time leaves FlexiLoco "
+          f"{(1 / 50 - others / 1e-2) * 1e3:.1f} ms per simulated second")
     print("  (real-time factors after the initialization and first step, timed apart)")
     for step in (1e-2, 1e-3):
         init_alone, w_alone = timed(alone(loco, "loco", step, loco_values), step)
