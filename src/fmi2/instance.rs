@@ -345,7 +345,7 @@ impl Instance {
         Status::Ok
     }
 
-    /// The end time of the last successful step [s].
+    /// The end time of the last successful step \[s\].
     pub fn last_successful_time(&mut self) -> Result<f64, Status> {
         self.guard("fmi2GetRealStatus", allowed::STATUS)?;
         Ok(self.time)

@@ -15,7 +15,7 @@ pub trait Logger {
     fn log(&self, status: Status, category: &str, message: &str);
 }
 
-/// The log categories of modelDescription.xml, in the order of [`Log::enabled`].
+/// The log categories of modelDescription.xml, in the order of the logger's `enabled` flags.
 pub const CATEGORIES: [&str; 5] = [
     "logEvents",
     "logStatusWarning",

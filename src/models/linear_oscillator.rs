@@ -9,7 +9,7 @@ use description::vr;
 
 pub static TYPE: ModelType = crate::model_type!("LinearOscillator", build, |_| Ok(()));
 
-/// Longest RK4 sub-step [s].
+/// Longest RK4 sub-step \[s\].
 pub const MAX_SUBSTEP: f64 = 1e-3;
 
 struct Oscillator {
