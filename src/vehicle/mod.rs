@@ -228,10 +228,10 @@
 //! -- rhs`; 7.1 µs before the joints' kinematics were inlined and the contact table's corner
 //! nodes shared by both zones, bit-identical) and the integrator's own work, the rough-track
 //! run reaches 26–28× real time Rust side (23–27× before), whatever the track model or the
-//! master; 50× needs evaluations about twice as cheap again, or this mode and the next (the
-//! wheelsets' vertical motion on the
-//! Hertzian contact, |λ| ≈ 1 700 1/s) taken implicitly at less than the explicit pair's cost
-//! per step, where ROS34PW2 (whose own steps there are 0.55 ms, bounded by accuracy) is not.
+//! master. The levers for 50× in the coupled system seemed to be cheaper evaluations, or
+//! this mode and the next (the wheelsets' vertical motion on the Hertzian contact,
+//! |λ| ≈ 1 700 1/s) taken implicitly at less than the explicit pair's cost per step, where
+//! ROS34PW2 (whose own steps there are 0.55 ms, bounded by accuracy) is not.
 //!
 //! **An implicit treatment of these modes would not reach it either.** Softening that mode (the wheelsets' spin
 //! inertia ×10 divides its eigenvalue by 3.5) frees the explicit pair from it, but its steps
