@@ -266,3 +266,68 @@ fn orthotropic_force_has_a_symmetric_tangent_stiffness() {
     assert!(dfx_dy.abs() > 1e4, "cross term {dfx_dy}");
     assert!(rel(dfx_dy, dfy_dx) < 1e-5, "{dfx_dy} {dfy_dx}");
 }
+
+#[test]
+fn resistances_are_eq12_and_eq2_of_the_forces_alone() {
+    // The equations of motion take `forces` alone and leave eqs. (12) and (2) to the
+    // outputs. By hand from the four springs' states: γ = E_p·Σ s_j·F_xj/β (s_j = +1 on the
+    // left), below 1e-6 rad E_p·dΣ/dβ by central differences over ±1e-6 rad; γ_linear =
+    // E_p²·Σ_j k_Δ(F_zj, −orientation_j, 0).
+    use flexiloco::suspension::kinematics::SIDES;
+    for model in [ForceModel::Collinear, ForceModel::Orthotropic] {
+        let s = secondary(true, false, model);
+        let p = s.params();
+        let fz = [71e3, 74e3, 69e3, 76e3];
+        let sum = |yaw: f64| {
+            let f = s
+                .forces(
+                    &BogiePose {
+                        x: 2e-3,
+                        y: -0.015,
+                        yaw,
+                    },
+                    &fz,
+                )
+                .unwrap();
+            assert_eq!((f.gamma, f.gamma_linear), (0.0, 0.0), "left to the outputs");
+            let longitudinal: f64 = f
+                .springs
+                .iter()
+                .zip(SIDES)
+                .map(|(k, (_, side))| side * k.fx)
+                .sum();
+            (f, longitudinal)
+        };
+        let k_long: f64 = (0..4)
+            .map(|i| {
+                s.characteristic()
+                    .force(fz[i], -p.orientation[i], 0.0)
+                    .unwrap()
+                    .1
+            })
+            .sum();
+        for yaw in [0.0, 3e-7, -2e-3, 0.01] {
+            let (forces, longitudinal) = sum(yaw);
+            let gamma = if yaw.abs() >= 1e-6 {
+                p.ep * longitudinal / yaw
+            } else {
+                p.ep * (sum(1e-6).1 - sum(-1e-6).1) / 2e-6
+            };
+            let pose = BogiePose {
+                x: 2e-3,
+                y: -0.015,
+                yaw,
+            };
+            let (g, gl) = s.resistances(&pose, &fz, &forces).unwrap();
+            assert!(
+                rel(g, gamma) < 1e-12,
+                "{model:?} at β = {yaw}: {g} vs {gamma}"
+            );
+            assert!(rel(gl, p.ep * p.ep * k_long) < 1e-12, "{gl}");
+            assert!(g > 0.0, "{g}");
+            let whole = s.evaluate(&pose, &fz).unwrap();
+            assert_eq!((whole.gamma, whole.gamma_linear), (g, gl));
+            assert_eq!(whole.springs, forces.springs);
+        }
+    }
+}

@@ -132,9 +132,11 @@ pub struct BogieForces {
     /// paper's φ is measured per side). For |β| < 1e-6 rad the ratio is replaced by its
     /// limit, the derivative E_p·dΣ/dβ by a central difference over ±1e-6 rad at the same
     /// translation (equal to the limit where the sum vanishes at β = 0, e.g. straight track).
+    /// Zero from [`BogieSecondary::forces`] (see [`BogieSecondary::resistances`]).
     pub gamma: f64,
     /// Linear estimate of eq. (2) [N·m/rad]: 2·k_x·E_p² with k_x the longitudinal stiffness
     /// at Δ = 0 of the springs of one side, i.e. E_p²·Σ_j k_Δ(F_zj, −orientation_j, 0).
+    /// Zero from [`BogieSecondary::forces`].
     pub gamma_linear: f64,
 }
 
@@ -200,30 +202,58 @@ impl BogieSecondary {
     }
 
     /// Forces of the four assemblies for the frame's `pose` relative to the body and the
-    /// vertical loads `fz` \[N\] of assemblies 1…4. No heap allocation.
+    /// vertical loads `fz` \[N\] of assemblies 1…4, with the resistances against bogie
+    /// rotation of eqs. (12) and (2). No heap allocation.
     pub fn evaluate(
         &self,
         pose: &BogiePose,
         fz: &[f64; 4],
     ) -> Result<BogieForces, SuspensionError> {
+        let mut out = self.forces(pose, fz)?;
+        (out.gamma, out.gamma_linear) = self.resistances(pose, fz, &out)?;
+        Ok(out)
+    }
+
+    /// [`BogieSecondary::evaluate`] without the resistances (`gamma` and `gamma_linear` left
+    /// zero): what the equations of motion need, about a third of the work where |β| is
+    /// below [`GAMMA_BETA_MIN`]. No heap allocation.
+    pub fn forces(&self, pose: &BogiePose, fz: &[f64; 4]) -> Result<BogieForces, SuspensionError> {
         finite("bogie displacement R_bfx [m]", pose.x)?;
         finite("bogie displacement R_bfy [m]", pose.y)?;
         finite("bogie rotation β [rad]", pose.yaw)?;
         let mut out = BogieForces::default();
         self.fill(pose, fz, &mut out)?;
-        out.gamma = if pose.yaw.abs() >= GAMMA_BETA_MIN {
-            self.params.ep * eq12_sum(&out.springs) / pose.yaw
+        Ok(out)
+    }
+
+    /// The resistances against bogie rotation `(γ, γ_linear)` \[N·m/rad\] of eqs. (12) and
+    /// (2) (see [`BogieForces`]) for `forces`, the result of [`BogieSecondary::forces`] at
+    /// the same `pose` and `fz`.
+    pub fn resistances(
+        &self,
+        pose: &BogiePose,
+        fz: &[f64; 4],
+        forces: &BogieForces,
+    ) -> Result<(f64, f64), SuspensionError> {
+        let ep = self.params.ep;
+        let gamma = if pose.yaw.abs() >= GAMMA_BETA_MIN {
+            ep * eq12_sum(&forces.springs) / pose.yaw
         } else {
             let h = GAMMA_BETA_MIN;
             let (mut plus, mut minus) = (BogieForces::default(), BogieForces::default());
             self.fill(&BogiePose { yaw: h, ..*pose }, fz, &mut plus)?;
             self.fill(&BogiePose { yaw: -h, ..*pose }, fz, &mut minus)?;
-            self.params.ep * (eq12_sum(&plus.springs) - eq12_sum(&minus.springs)) / (2.0 * h)
+            ep * (eq12_sum(&plus.springs) - eq12_sum(&minus.springs)) / (2.0 * h)
         };
-        Ok(out)
+        // The longitudinal stiffness at Δ = 0 of each assembly, for eq. (2).
+        let mut k_long = 0.0;
+        for (&f, &o) in fz.iter().zip(&self.params.orientation) {
+            k_long += self.ch.force(f, -o, 0.0)?.1;
+        }
+        Ok((gamma, ep * ep * k_long))
     }
 
-    /// Everything of [`BogieForces`] but `gamma`, into `out` (which starts at zero).
+    /// Everything of [`BogieForces`] but the resistances, into `out` (which starts at zero).
     fn fill(
         &self,
         pose: &BogiePose,
@@ -231,27 +261,24 @@ impl BogieSecondary {
         out: &mut BogieForces,
     ) -> Result<(), SuspensionError> {
         let geo = assemblies(pose, self.params.vp, self.params.ep);
-        let mut k_long = 0.0;
         for (i, g) in geo.iter().enumerate() {
-            let (s, k) = self.spring(g, fz[i], self.params.orientation[i])?;
+            let s = self.spring(g, fz[i], self.params.orientation[i])?;
             out.springs[i] = s;
-            k_long += k;
             out.fx += s.fx;
             out.fy += s.fy;
             out.mz += (g.frame[0] - pose.x) * s.fy - (g.frame[1] - pose.y) * s.fx;
             out.mz_body -= g.frame[0] * s.fy - g.frame[1] * s.fx;
         }
-        out.gamma_linear = self.params.ep * self.params.ep * k_long;
         Ok(())
     }
 
-    /// One assembly: its state and the longitudinal stiffness at Δ = 0 (for eq. 2).
+    /// One assembly's state.
     fn spring(
         &self,
         g: &AssemblyGeometry,
         fz: f64,
         orientation: f64,
-    ) -> Result<(SpringState, f64), SuspensionError> {
+    ) -> Result<SpringState, SuspensionError> {
         let beta_p = g.phi - orientation;
         let (dx, dy) = (g.body[0] - g.frame[0], g.body[1] - g.frame[1]);
         let (cp, sp) = if g.delta > 0.0 {
@@ -265,31 +292,24 @@ impl BogieSecondary {
             beta_p,
             ..SpringState::default()
         };
-        let mut r = [(0.0, 0.0); 4];
         match self.params.model {
             ForceModel::Collinear => {
-                self.ch
-                    .forces_at(fz, &[(beta_p, g.delta), (-orientation, 0.0)], &mut r)?;
-                let (f, k) = r[0];
+                let (f, k) = self.ch.force(fz, beta_p, g.delta)?;
                 (s.f, s.k, s.fx, s.fy) = (f, k, f * cp, f * sp);
-                Ok((s, r[1].1))
+                Ok(s)
             }
             ForceModel::Orthotropic => {
                 let (so, co) = orientation.sin_cos();
                 let (d0, d90) = (dx * co + dy * so, dy * co - dx * so);
-                let q = [
-                    (0.0, d0.abs()),
-                    (FRAC_PI_2, d90.abs()),
-                    (beta_p, g.delta),
-                    (-orientation, 0.0),
-                ];
+                let q = [(0.0, d0.abs()), (FRAC_PI_2, d90.abs()), (beta_p, g.delta)];
+                let mut r = [(0.0, 0.0); 3];
                 self.ch.forces_at(fz, &q, &mut r)?;
                 let (f0, f90) = (r[0].0.copysign(d0), r[1].0.copysign(d90));
                 s.fx = f0 * co - f90 * so;
                 s.fy = f0 * so + f90 * co;
                 s.f = s.fx * cp + s.fy * sp;
                 s.k = r[2].1;
-                Ok((s, r[3].1))
+                Ok(s)
             }
         }
     }

@@ -5,7 +5,7 @@ use super::error::VehicleError;
 use super::layout::{STATES, WHEELSETS};
 use super::model::{check_speed, Model};
 use super::outputs::Outputs;
-use crate::solver::{Integrator, SolverState, Stats};
+use crate::solver::{Integrator, SolveError, SolverState, Stats};
 use crate::track::{RailDisplacements, WheelSide};
 
 /// Inputs and time reference of the model, plain data.
@@ -66,7 +66,11 @@ impl Locomotive {
         }
         let t = self.ig.t();
         let stats = self.ig.stats();
-        let mut out = self.ig.system().outputs(t, self.ig.y());
+        let mut out = self
+            .ig
+            .system()
+            .outputs(t, self.ig.y())
+            .map_err(|failure| VehicleError::Solve(SolveError::System { t, failure }))?;
         out.solver_steps = stats.accepted;
         out.rhs_evaluations = stats.rhs_evaluations;
         self.outputs = out;

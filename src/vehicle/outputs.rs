@@ -1,5 +1,6 @@
 //! The model's outputs (issue 6's list), plain data.
 
+use super::error::Failure;
 use super::layout::{self, DOF, WHEELSETS};
 use super::model::Model;
 use super::params::{BOGIES, SECONDARY_SPRINGS_PER_BOGIE};
@@ -95,9 +96,20 @@ impl Model {
     }
 
     /// Outputs from the state `y` at time `t`; the element forces come from the report of
-    /// the evaluation at that state.
-    pub(super) fn outputs(&self, t: f64, y: &[f64]) -> Outputs {
+    /// the evaluation at that state, the resistances against bogie rotation (eqs. 12 and 2)
+    /// are computed here from it (the equations of motion do not need them).
+    pub(super) fn outputs(&self, t: f64, y: &[f64]) -> Result<Outputs, Failure> {
         let rep = &self.report;
+        let mut resistances = [(0.0, 0.0); BOGIES];
+        for (b, r) in resistances.iter_mut().enumerate() {
+            *r = self
+                .secondary
+                .resistances(&rep.secondary_pose[b], &rep.spring_fz[b], &rep.secondary[b])
+                .map_err(|reason| Failure::Secondary {
+                    bogie: b + 1,
+                    reason,
+                })?;
+        }
         let wheelsets = core::array::from_fn(|i| {
             let o = layout::wheelset(i);
             let wheels = rep.wheels[i].map(|[x, y, q]| WheelOutputs { x, y, q, yq: y / q });
@@ -113,8 +125,8 @@ impl Model {
             let sec = &rep.secondary[b];
             BogieOutputs {
                 beta: rep.beta[b],
-                gamma: sec.gamma,
-                gamma_linear: sec.gamma_linear,
+                gamma: resistances[b].0,
+                gamma_linear: resistances[b].1,
                 springs: core::array::from_fn(|k| SpringOutputs {
                     delta: sec.springs[k].delta,
                     phi: sec.springs[k].phi,
@@ -124,7 +136,7 @@ impl Model {
                 stop_force: rep.stop_force[b],
             }
         });
-        Outputs {
+        Ok(Outputs {
             time: t,
             s: self.distance(t) + y[layout::BODY],
             v: self.v,
@@ -135,6 +147,6 @@ impl Model {
             hold_force: rep.hold_force,
             solver_steps: 0,
             rhs_evaluations: 0,
-        }
+        })
     }
 }

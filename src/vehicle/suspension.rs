@@ -62,7 +62,7 @@ impl Model {
         };
         let sec = self
             .secondary
-            .evaluate(&pose, &fz)
+            .forces(&pose, &fz)
             .map_err(|reason| Failure::Secondary {
                 bogie: b + 1,
                 reason,
@@ -106,6 +106,7 @@ impl Model {
         j.load(loads, link, [-tr.stiffness * dx, 0.0, 0.0]);
         let rep = &mut self.report;
         rep.secondary[b] = sec;
+        rep.secondary_pose[b] = pose;
         rep.spring_fz[b] = fz;
         rep.beta[b] = beta;
         rep.stop_force[b] = stop_force;
