@@ -135,10 +135,10 @@ fn auto_on_rough_track_is_as_accurate_as_ros34pw2_for_less_work() {
 
 /// Evaluations per simulated second that 50× real time leaves FlexiLoco on this track:
 /// `cargo xtask cosim --bench` measures the other two FMUs with libcosim's overhead at
-/// 2.0 ms per simulated second at 10 ms, which leaves FlexiLoco 18 ms; at the 5.76 µs of one
+/// 2.0 ms per simulated second at 10 ms, which leaves FlexiLoco 18 ms; at the 5.5 µs of one
 /// evaluation alone (`cargo bench --bench vehicle -- rhs`, no integrator work counted) that
-/// is 3 100 evaluations.
-const BUDGET: f64 = 3100.0;
+/// is 3 250 evaluations.
+const BUDGET: f64 = 3250.0;
 
 /// What each method needs on this track, at the default tolerances and at a 100× looser
 /// absolute tolerance, with the default vehicle and with its stiffest mode softened (the

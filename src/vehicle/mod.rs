@@ -245,10 +245,10 @@
 //! at the accuracy the default tolerances give (`cargo test --release --test
 //! vehicle_rough_track -- --ignored --nocapture no_method`). 50× real time for the
 //! coupled system leaves FlexiLoco 18 ms per simulated second (the track and traction FMUs
-//! with libcosim cost 2.0 ms, `cargo xtask cosim --bench`), which at 5.76 µs per evaluation
-//! is 3 100 evaluations: the evaluation itself would have to be 1.5× cheaper at the
+//! with libcosim cost 2.0 ms, `cargo xtask cosim --bench`), which at 5.5 µs per evaluation
+//! is 3 250 evaluations: the evaluation itself would have to be 1.45× cheaper at the
 //! default accuracy (4 683 evaluations per simulated second with the explicit pair, 4 803
-//! with the automatic choice), or 1.15× at the 100× looser tolerance whose errors are four
+//! with the automatic choice), or 1.1× at the 100× looser tolerance whose errors are four
 //! times the default's, before counting the integrator's own work. Inside an
 //! evaluation on that track (callgrind over 8 s, inclusive, without the 11 % the lazy
 //! tables spent filling nodes) the eight spring/pad assemblies take 27 %, the four
