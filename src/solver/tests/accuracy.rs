@@ -72,7 +72,7 @@ fn fixed_step_error(m: Method, n: u32, age: u64) -> f64 {
         jacobian_max_age: age,
         ..SolverOptions::default()
     };
-    let mut ig = Integrator::new(ExpSin, 0.0, &[1.0], o).unwrap();
+    let mut ig = Integrator::new(EXP_SIN, 0.0, &[1.0], o).unwrap();
     let st = ig.advance_to(2.0).unwrap();
     assert_eq!(st.accepted, u64::from(n));
     (ig.y()[0] - 2.0_f64.sin().exp()).abs()
@@ -104,7 +104,7 @@ fn observed_order_of_convergence() {
 fn global_error_scales_with_tolerance() {
     for m in METHODS {
         let err = |tol: f64| {
-            let mut ig = Integrator::new(ExpSin, 0.0, &[1.0], opts(m, tol)).unwrap();
+            let mut ig = Integrator::new(EXP_SIN, 0.0, &[1.0], opts(m, tol)).unwrap();
             ig.advance_to(10.0).unwrap();
             (ig.y()[0] - 10.0_f64.sin().exp()).abs()
         };

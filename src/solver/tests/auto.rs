@@ -82,25 +82,15 @@ fn non_stiff_problem_goes_explicit_and_costs_less() {
 
 /// `y' = −λ(t)·(y − cos t) − sin t`, `y = cos t` from 1, with `λ` growing from 1 to 1e4
 /// around t = 1 (a smooth step): non-stiff first, stiff after.
-#[derive(Debug)]
-struct TurnsStiff;
-
-impl OdeSystem for TurnsStiff {
-    type Failure = Infallible;
-    fn dim(&self) -> usize {
-        1
-    }
-    fn rhs(&mut self, t: f64, y: &[f64], dydt: &mut [f64]) -> Result<(), RhsError<Infallible>> {
-        let lambda = 1.0 + 1e4 / (1.0 + (-20.0 * (t - 1.0)).exp());
-        dydt[0] = -lambda * (y[0] - t.cos()) - t.sin();
-        Ok(())
-    }
-}
+const TURNS_STIFF: Scalar = Scalar(|t, y| {
+    let lambda = 1.0 + 1e4 / (1.0 + (-20.0 * (t - 1.0)).exp());
+    -lambda * (y - t.cos()) - t.sin()
+});
 
 #[test]
 fn problem_turning_stiff_goes_back_to_the_implicit_member() {
-    let (auto, state) = run(TurnsStiff, &[1.0], Method::Auto, 5.0);
-    let (bs, _) = run(TurnsStiff, &[1.0], Method::BogackiShampine32, 5.0);
+    let (auto, state) = run(TURNS_STIFF, &[1.0], Method::Auto, 5.0);
+    let (bs, _) = run(TURNS_STIFF, &[1.0], Method::BogackiShampine32, 5.0);
     assert!(state.unwrap().implicit, "{state:?}");
     // The explicit pair alone is bounded by h ≤ 2.5/1e4 over the last 4 s: about 16 000
     // steps.
@@ -116,11 +106,11 @@ fn snapshot_with_the_explicit_member_repeats_bit_for_bit() {
         method: Method::Auto,
         ..opts(Method::Auto, 1e-6)
     };
-    let mut ig = Integrator::new(TurnsStiff, 0.0, &[1.0], o).unwrap();
+    let mut ig = Integrator::new(TURNS_STIFF, 0.0, &[1.0], o).unwrap();
     ig.advance_to(0.7).unwrap();
     let snap = ig.save();
     assert!(!snap.auto.unwrap().implicit, "{:?}", snap.auto);
-    let trace = |ig: &mut Integrator<TurnsStiff>| {
+    let trace = |ig: &mut Integrator<Scalar>| {
         (1..=30)
             .map(|k| {
                 ig.advance_to(0.7 + 0.1 * f64::from(k)).unwrap();
@@ -133,11 +123,11 @@ fn snapshot_with_the_explicit_member_repeats_bit_for_bit() {
         first.last().unwrap().1.unwrap().implicit,
         "switched back within the trace"
     );
-    let mut other = Integrator::new(TurnsStiff, 0.0, &[1.0], o).unwrap();
+    let mut other = Integrator::new(TURNS_STIFF, 0.0, &[1.0], o).unwrap();
     other.restore(&snap).unwrap();
     assert_eq!(trace(&mut other), first);
     // The switching state belongs to the method: refused for another one.
-    let mut ros = Integrator::new(TurnsStiff, 0.0, &[1.0], opts(Method::Ros34Pw2, 1e-6)).unwrap();
+    let mut ros = Integrator::new(TURNS_STIFF, 0.0, &[1.0], opts(Method::Ros34Pw2, 1e-6)).unwrap();
     let e = ros.restore(&snap).unwrap_err().to_string();
     assert!(e.contains("automatic method choice"), "{e}");
 }

@@ -14,19 +14,7 @@ fn dense(method: Method, rtol: f64) -> SolverOptions {
 /// `y' = 3t²` from 0: `y = t³`. Each step integrates a quadratic exactly (order 3) and the
 /// cubic Hermite interpolant reproduces a cubic exactly, so every reported value is t³ to
 /// rounding although the steps pass the targets.
-#[derive(Debug)]
-struct Cubic;
-
-impl OdeSystem for Cubic {
-    type Failure = Infallible;
-    fn dim(&self) -> usize {
-        1
-    }
-    fn rhs(&mut self, t: f64, _y: &[f64], dydt: &mut [f64]) -> Result<(), RhsError<Infallible>> {
-        dydt[0] = 3.0 * t * t;
-        Ok(())
-    }
-}
+const CUBIC: Scalar = Scalar(|t, _| 3.0 * t * t);
 
 #[test]
 fn interpolant_is_exact_for_a_cubic() {
@@ -35,7 +23,7 @@ fn interpolant_is_exact_for_a_cubic() {
             initial_step: Some(0.37),
             ..dense(method, 1e-3)
         };
-        let mut ig = Integrator::new(Cubic, 0.0, &[0.0], o).unwrap();
+        let mut ig = Integrator::new(CUBIC, 0.0, &[0.0], o).unwrap();
         let mut steps = 0;
         for k in 1..=100 {
             let t = 0.01 * f64::from(k);
@@ -130,7 +118,7 @@ fn a_changed_system_restarts_from_the_reported_point() {
 #[test]
 fn snapshot_ahead_repeats_bit_for_bit() {
     let o = dense(Method::Ros34Pw2, 1e-4);
-    let mut ig = Integrator::new(ExpSin, 0.0, &[1.0], o).unwrap();
+    let mut ig = Integrator::new(EXP_SIN, 0.0, &[1.0], o).unwrap();
     ig.advance_to(0.5).unwrap();
     let mut k = 0;
     while !ig.ahead() {
@@ -139,7 +127,7 @@ fn snapshot_ahead_repeats_bit_for_bit() {
     }
     let snap = ig.save();
     assert!(snap.output_time < snap.t && !snap.previous.is_empty());
-    let trace = |ig: &mut Integrator<ExpSin>| {
+    let trace = |ig: &mut Integrator<Scalar>| {
         (1..=50)
             .map(|j| {
                 ig.advance_to(snap.output_time + 0.013 * f64::from(j))
@@ -149,7 +137,7 @@ fn snapshot_ahead_repeats_bit_for_bit() {
             .collect::<Vec<_>>()
     };
     let first = trace(&mut ig);
-    let mut other = Integrator::new(ExpSin, 0.0, &[1.0], o).unwrap();
+    let mut other = Integrator::new(EXP_SIN, 0.0, &[1.0], o).unwrap();
     other.restore(&snap).unwrap();
     assert_eq!(other.y(), &[f64::from_bits(ig_value(&snap))][..]);
     assert_eq!(trace(&mut other), first);

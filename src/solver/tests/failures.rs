@@ -7,23 +7,12 @@ use std::convert::Infallible;
 #[test]
 fn step_size_underflow_is_reported_with_time() {
     // y' = y², y(0) = 1 has the solution 1/(1 − t), which blows up at t = 1.
-    #[derive(Debug)]
-    struct Blowup;
-    impl OdeSystem for Blowup {
-        type Failure = Infallible;
-        fn dim(&self) -> usize {
-            1
-        }
-        fn rhs(&mut self, _t: f64, y: &[f64], d: &mut [f64]) -> Result<(), RhsError<Infallible>> {
-            d[0] = y[0] * y[0];
-            Ok(())
-        }
-    }
+    let blowup = Scalar(|_, y| y * y);
     let o = SolverOptions {
         min_step: 1e-8,
         ..SolverOptions::default()
     };
-    let mut ig = Integrator::new(Blowup, 0.0, &[1.0], o).unwrap();
+    let mut ig = Integrator::new(blowup, 0.0, &[1.0], o).unwrap();
     match ig.advance_to(2.0) {
         Err(SolveError::StepSizeUnderflow { t, h }) => {
             // The numerical pole sits within the accumulated error of t = 1.

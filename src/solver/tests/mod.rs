@@ -41,20 +41,23 @@ impl OdeSystem for Oscillator {
     }
 }
 
-/// `y' = y·cos t`: `y = e^(sin t)` from 1 (non-autonomous, non-linear in t).
-#[derive(Debug)]
-pub(super) struct ExpSin;
+/// A scalar problem `y' = f(t, y)`.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Scalar(pub(super) fn(f64, f64) -> f64);
 
-impl OdeSystem for ExpSin {
+impl OdeSystem for Scalar {
     type Failure = Infallible;
     fn dim(&self) -> usize {
         1
     }
     fn rhs(&mut self, t: f64, y: &[f64], dydt: &mut [f64]) -> Result<(), RhsError<Infallible>> {
-        dydt[0] = y[0] * t.cos();
+        dydt[0] = (self.0)(t, y[0]);
         Ok(())
     }
 }
+
+/// `y' = y·cos t`: `y = e^(sin t)` from 1 (non-autonomous, non-linear in t).
+pub(super) const EXP_SIN: Scalar = Scalar(|t, y| y * t.cos());
 
 /// `y' = 1`, failing physically once `y > limit` or returning NaN after `nan_after`.
 #[derive(Debug)]
