@@ -37,12 +37,12 @@ fn bench(c: &mut Criterion) {
     round_trip(
         c,
         "SecondarySuspension set+step+get",
-        secondary_suspension::TYPE.guid,
+        secondary_suspension::TYPE.guid(),
     );
     round_trip(
         c,
         "LinearOscillator set+step+get",
-        linear_oscillator::TYPE.guid,
+        linear_oscillator::TYPE.guid(),
     );
 }
 

@@ -4,16 +4,19 @@
 //! Indices: i = 1..4 wheelsets from the front; j = 1 right, 2 left in running direction;
 //! b = 1 front, 2 rear bogie; k = 1..4 spring/pad assemblies of a bogie at (+V_p,+E_p),
 //! (+V_p,−E_p), (−V_p,+E_p), (−V_p,−E_p) (front left, front right, rear left, rear right).
-//! Track axes: x forward, y left, z up. The vehicle parameters come from the one definition
-//! of the default vehicle and the spring/pad assembly's defaults (`flexiloco_vehicle.rs`,
-//! generated from `VehicleParams::default()` and `SecondaryParams::default()`).
+//! Track axes: x forward, y left, z up. The vehicle and spring/pad parameters are the rows of
+//! the library's catalogues ([`VehicleParams`], [`crate::suspension::SecondaryParams`]); every
+//! start value is the default configuration's ([`VehicleConfig::default`]).
 
-use std::f64::consts::PI;
-
+use crate::catalogue::Catalogue;
+use crate::contact::CreepLaw;
 use crate::fmi2::variables::{Enumeration, ModelInfo, Start, Variability, Variable};
-
-#[path = "flexiloco_vehicle.rs"]
-pub mod vehicle;
+use crate::models::secondary_suspension::description::FORCE_MODEL;
+use crate::models::{item_of, items, parameters};
+use crate::solver::Method;
+use crate::suspension::ForceModel;
+use crate::vehicle::params::VehicleParams;
+use crate::vehicle::VehicleConfig;
 
 pub const INFO: ModelInfo = ModelInfo {
     model_name: "FlexiLoco",
@@ -38,63 +41,16 @@ pub const INFO: ModelInfo = ModelInfo {
 /// Why the traction torques are held within a step.
 const TORQUE_HELD: &str = "a traction torque is applied as a step at communication points";
 
-/// The default vehicle's value of the parameter `name` (an entry of [`vehicle::VEHICLE`] or
-/// [`vehicle::SPRING_PAD`]).
-pub fn vehicle_default(name: &str) -> f64 {
-    vehicle_entry(name).2
-}
-
-/// The range [min, max] of the default vehicle's parameter `name`.
-pub fn vehicle_range(name: &str) -> (f64, f64) {
-    let e = vehicle_entry(name);
-    (e.3, e.4)
-}
-
-fn vehicle_entry(name: &str) -> &'static (&'static str, &'static str, f64, f64, f64, &'static str) {
-    match vehicle::VEHICLE
-        .iter()
-        .chain(vehicle::SPRING_PAD)
-        .find(|e| e.0 == name)
-    {
-        Some(e) => e,
-        None => panic!("{name} is not a parameter of the default vehicle"),
-    }
-}
-
 /// The integration methods of `solver.method`.
 pub static SOLVER_METHOD: Enumeration = Enumeration {
     name: "SolverMethod",
-    items: &[
-        ("ros34pw2", "Rosenbrock-W ROS34PW2 3(2), linearly implicit: no stability bound from the stiff wheel-rail modes"),
-        ("bogackiShampine32", "explicit Bogacki-Shampine 3(2): bounded by the stiff wheel-rail modes to steps near 1 ms, about half the work per step (pays where the motion needs such steps anyway, e.g. on irregular track)"),
-        ("dormandPrince54", "explicit Dormand-Prince 5(4) (tight tolerances)"),
-        ("auto", "ROS34PW2 where stiffness bounds the step, Bogacki-Shampine 3(2) where the motion needs steps short enough for it (e.g. on irregular track), switched by a stiffness estimate"),
-    ],
+    items: &items(&Method::CHOICES),
 };
 
 /// The creep laws of `contact.creepLaw`.
 pub static CREEP_LAW: Enumeration = Enumeration {
     name: "CreepLaw",
-    items: &[
-        ("polachAddedSpin", "Polach's creep part with the spin part added apart and the sum limited to mu N (fast, closed form; the closest of these to CONTACT in the Manchester benchmark A-2.2)"),
-        ("fastsim", "Kalker's FASTSIM on a 60 x 60 grid (slow)"),
-        ("polach", "Polach's method as published: spin through the resultant creepage (fast, closed form)"),
-    ],
-};
-
-/// The force models of `pad.model`.
-pub static FORCE_MODEL: Enumeration = Enumeration {
-    name: "SpringPadForceModel",
-    items: &[
-        (
-            "collinear",
-            "force along the deformation, F = integral of k_Δ (eq. 11)",
-        ),
-        (
-            "orthotropic",
-            "components along the pad's 0° and 90° axes, each by eq. (11)",
-        ),
-    ],
+    items: &items(&CreepLaw::NAMED),
 };
 
 /// Ceiling of the track's lengths and radius \[m\] (see [`variables`]).
@@ -133,15 +89,12 @@ pub mod vr {
     pub const FRICTION: u32 = 112;
     pub const SOLVER_RTOL: u32 = 113;
     pub const SOLVER_ATOL: u32 = 114;
-    /// `+ n` for entry n of [`super::vehicle::SPRING_PAD`].
+    /// `+ n` for entry n of the catalogue of [`crate::suspension::SecondaryParams`] (the
+    /// spring, the pad, the pads' orientations).
     pub const SPRING_PAD: u32 = 115;
-    /// `+ k` for assembly k + 1.
-    pub const PAD_ORIENTATION: u32 = 123;
-    /// `+ n` for entry n of [`super::vehicle::VEHICLE`].
+    /// `+ n` for entry n of the catalogue of [`crate::vehicle::params::VehicleParams`];
+    /// `wheelset[i].omega` follows the last ([`super::omega`]).
     pub const VEHICLE: u32 = 127;
-    /// `+ i` for wheelset i + 1: `wheelset[i].omega` (after the vehicle parameters, so
-    /// that the value references of the first release stay).
-    pub const OMEGA: u32 = VEHICLE + super::vehicle::VEHICLE.len() as u32;
     /// Integer outputs and parameters.
     pub const SOLVER_STEPS: u32 = 0;
     pub const TRACK_DIRECTION: u32 = 1;
@@ -190,6 +143,12 @@ pub const SPRING_OUTPUTS: [(&str, &str, &str); 4] = [
     ("Fz", "N", "vertical load F_z of the assembly (compression positive)"),
 ];
 
+/// The value reference of `wheelset[1].omega` (`+ i` for wheelset i + 1): after the vehicle
+/// parameters, so that the value references of the first release stay.
+pub fn omega() -> u32 {
+    vr::VEHICLE + VehicleParams::default().entries().len() as u32
+}
+
 /// Names of all inputs (every output depends on them directly: the rail displacements and
 /// the speed enter the contact forces at once).
 pub fn inputs() -> Vec<String> {
@@ -207,6 +166,7 @@ pub fn inputs() -> Vec<String> {
 
 #[rustfmt::skip]
 pub fn variables() -> Vec<Variable> {
+    let d = VehicleConfig::default();
     let names = inputs();
     let deps: Vec<&str> = names.iter().map(String::as_str).collect();
     let mut v = Vec::new();
@@ -223,7 +183,7 @@ pub fn variables() -> Vec<Variable> {
             v.push(Variable::real(name, base + n, "m").input(Start::Real(0.0)).describe(text));
         }
     }
-    v.push(Variable::real("v", vr::V, "m/s").input(Start::Real(60.0 / 3.6)).range(Some(0.5), None)
+    v.push(Variable::real("v", vr::V, "m/s").input(Start::Real(d.speed)).range(Some(0.5), None)
         .describe("speed along the track (≥ 0.5 m/s: creepages are relative to it)"));
     for n in 0..2 * WHEELSETS {
         let (i, j) = (n / 2 + 1, n % 2 + 1);
@@ -277,58 +237,49 @@ pub fn variables() -> Vec<Variable> {
     let length = (0.0, TRACK_LENGTH);
     let tolerance = (0.0, 1.0);
     v.extend([
-        param("track.radius", vr::TRACK_RADIUS, "m", 300.0, length, "radius R of the circular arc (> 0)"),
-        param("track.cant", vr::TRACK_CANT, "m", 0.150, (0.0, 0.2),
+        param("track.radius", vr::TRACK_RADIUS, "m", d.track.radius, length, "radius R of the circular arc (> 0)"),
+        param("track.cant", vr::TRACK_CANT, "m", d.track.cant, (0.0, 0.2),
               "cant D in the arc: height of the outer rail above the inner (< 1.5 m; the paper gives none, 150 mm assumed)"),
-        param("track.transitionLength", vr::TRACK_TRANSITION, "m", 100.0, length,
+        param("track.transitionLength", vr::TRACK_TRANSITION, "m", d.track.transition_length, length,
               "length of each clothoid transition with linear cant ramp (> 0 when D > 0)"),
-        param("track.straightLength", vr::TRACK_STRAIGHT, "m", 100.0, length, "length of the entry and of the exit straight"),
-        param("track.arcLength", vr::TRACK_ARC, "m", 300.0, length, "length of the constant-radius arc"),
-        param("track.startDistance", vr::TRACK_START, "m", 80.0, (0.0, 5.0 * TRACK_LENGTH),
+        param("track.straightLength", vr::TRACK_STRAIGHT, "m", d.track.straight_length, length, "length of the entry and of the exit straight"),
+        param("track.arcLength", vr::TRACK_ARC, "m", d.track.arc_length, length, "length of the constant-radius arc"),
+        param("track.startDistance", vr::TRACK_START, "m", d.start, (0.0, 5.0 * TRACK_LENGTH),
               "distance along the track of the car body centre at the start time"),
-        param("friction", vr::FRICTION, "1", 0.40, (0.0, 1.0), "wheel-rail friction coefficient μ (0 < μ ≤ 1; 0.40 dry rail)"),
-        param("solver.relTolerance", vr::SOLVER_RTOL, "1", 1e-3, tolerance,
+        param("friction", vr::FRICTION, "1", d.contact.friction, (0.0, 1.0), "wheel-rail friction coefficient μ (0 < μ ≤ 1; 0.40 dry rail)"),
+        param("solver.relTolerance", vr::SOLVER_RTOL, "1", d.solver.rel_tolerance, tolerance,
               "relative tolerance of the error-controlled integrator (solver.method)"),
-        param("solver.absTolerance", vr::SOLVER_ATOL, "1", 1e-5, tolerance,
+        param("solver.absTolerance", vr::SOLVER_ATOL, "1", d.solver.abs_tolerance, tolerance,
               "absolute tolerance of every state (in the state's SI unit)"),
     ]);
-    for ((name, unit, start, min, max, doc), n) in vehicle::SPRING_PAD.iter().zip(0..) {
-        v.push(param(name, vr::SPRING_PAD + n, unit, *start, (*min, *max), doc));
-    }
-    for k in 0..SPRINGS {
-        let name = format!("pad[{}].orientation", k + 1);
-        let text = "direction, from body x, in which pad k lets the coil tilt (same on both bogies)";
-        v.push(param(&name, vr::PAD_ORIENTATION + k, "rad", 0.0, (-PI, PI), text));
-    }
-    for ((name, unit, start, min, max, doc), n) in vehicle::VEHICLE.iter().zip(0..) {
-        v.push(param(name, vr::VEHICLE + n, unit, *start, (*min, *max), doc));
-    }
+    v.extend(parameters(&d.secondary, vr::SPRING_PAD));
+    v.extend(parameters(&d.params, vr::VEHICLE));
     for i in 0..WHEELSETS {
-        v.push(Variable::real(format!("wheelset[{}].omega", i + 1), vr::OMEGA + i, "rad/s").output(&deps)
+        v.push(Variable::real(format!("wheelset[{}].omega", i + 1), omega() + i, "rad/s").output(&deps)
             .describe("absolute spin rate of the wheelset about its axle (positive rolling forward)"));
     }
     v.extend([
         Variable::integer("track.direction", vr::TRACK_DIRECTION)
-            .parameter(Variability::Fixed, Start::Integer(1))
+            .parameter(Variability::Fixed, Start::Integer(d.track.direction.sign() as i32))
             .range(Some(-1.0), Some(1.0))
             .describe("curve direction: +1 right-hand, -1 left-hand"),
         Variable::enumeration("contact.creepLaw", vr::CREEP_LAW, &CREEP_LAW)
-            .parameter(Variability::Fixed, Start::Integer(1))
+            .parameter(Variability::Fixed, Start::Integer(item_of(&CreepLaw::NAMED, d.contact.creep_law)))
             .describe("tangential wheel-rail contact model (S1002 / 60E1 1:40, gauges 1435 / 1425 mm)"),
         Variable::enumeration("pad.model", vr::PAD_MODEL, &FORCE_MODEL)
-            .parameter(Variability::Fixed, Start::Integer(1))
+            .parameter(Variability::Fixed, Start::Integer(item_of(&ForceModel::CHOICES, d.secondary.model)))
             .describe("force model of the spring/pad assemblies"),
         Variable::enumeration("solver.method", vr::SOLVER_METHOD, &SOLVER_METHOD)
-            .parameter(Variability::Fixed, Start::Integer(4))
+            .parameter(Variability::Fixed, Start::Integer(item_of(&Method::CHOICES, d.solver.method)))
             .describe("integration method of the sub-steps (tolerances solver.relTolerance, solver.absTolerance)"),
         Variable::boolean("pads.enabled", vr::PADS_ENABLED)
-            .parameter(Variability::Fixed, Start::Boolean(true))
+            .parameter(Variability::Fixed, Start::Boolean(d.secondary.pad.enabled))
             .describe("true: coils on tilting pads; false: fixed-end coils (the paper's two variants)"),
         Variable::boolean("rails.ramp", vr::RAILS_RAMP)
             .parameter(Variability::Fixed, Start::Boolean(false))
             .describe("rail inputs given without derivatives: false = held over the communication step; true = moved linearly from the last communication point's values to the new ones (first-order hold, one step late, with a consistent rail velocity)"),
         Variable::boolean("solver.interpolate", vr::SOLVER_INTERPOLATE)
-            .parameter(Variability::Fixed, Start::Boolean(true))
+            .parameter(Variability::Fixed, Start::Boolean(d.solver.interpolate))
             .describe("true: while the inputs stay unchanged the sub-steps run on past communication points and the state there is interpolated (cubic Hermite of the step across it); a changed input makes the step end on the next communication point. false: every communication point is a sub-step's end"),
         Variable::string("pad.table", vr::PAD_TABLE)
             .parameter(Variability::Fixed, Start::String(""))

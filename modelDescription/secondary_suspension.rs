@@ -2,13 +2,14 @@
 //! tilting rubber-metal pads between the bogie frame and the body — as a force element.
 //!
 //! Assemblies i = 1..4 sit at (+Vp,+Ep), (+Vp,−Ep), (−Vp,+Ep), (−Vp,−Ep) in body axes
-//! (x forward, y left, z up), origin at the bogie pivot. Start values are the library's
-//! default parameter set (a test checks that they agree).
-
-use std::f64::consts::PI;
+//! (x forward, y left, z up), origin at the bogie pivot. The spring/pad parameters are the
+//! rows of the library's catalogue of [`SecondaryParams`], with its defaults as start values;
+//! E_p and V_p take the ranges of the vehicle geometry's `geometry.Ep`, `geometry.Vp`.
 
 use crate::fmi2::variables::{Enumeration, ModelInfo, Start, Variability, Variable};
-use crate::models::flexiloco::description::vehicle_range;
+use crate::models::{item_of, items, parameter_named};
+use crate::suspension::{ForceModel, SecondaryParams};
+use crate::vehicle::params::VehicleParams;
 
 pub const INFO: ModelInfo = ModelInfo {
     model_name: "SecondarySuspension",
@@ -20,19 +21,10 @@ pub const INFO: ModelInfo = ModelInfo {
     held_inputs: &[],
 };
 
-/// The force models of `pad.model`.
-pub static PAD_MODEL: Enumeration = Enumeration {
-    name: "PadModel",
-    items: &[
-        (
-            "collinear",
-            "force along the deformation, F = integral of k_Δ (eq. 11)",
-        ),
-        (
-            "orthotropic",
-            "components along the pad's 0° and 90° axes, each by eq. (11)",
-        ),
-    ],
+/// The force models of `pad.model` (FlexiLoco's too).
+pub static FORCE_MODEL: Enumeration = Enumeration {
+    name: "SpringPadForceModel",
+    items: &items(&ForceModel::CHOICES),
 };
 
 /// Value references. Real unless noted; `+ i` for assembly i + 1 (i in 0..4).
@@ -61,14 +53,11 @@ pub mod vr {
     pub const BOGIE_GAMMA_LINEAR: u32 = BOGIE_FX + 4;
     /// Boolean.
     pub const PAD_ENABLED: u32 = 0;
-    /// Integer (enumeration `PadModel`).
+    /// Integer (enumeration `SpringPadForceModel`).
     pub const PAD_MODEL: u32 = 0;
     /// String.
     pub const PAD_TABLE: u32 = 0;
 }
-
-/// γ_p of the default pad [N·m/rad]; its cubic term doubles the tangent stiffness at 50 mrad.
-const PAD_GAMMA: f64 = 16.5e3;
 
 /// Per-assembly outputs: (name suffix, unit, description).
 #[rustfmt::skip]
@@ -94,14 +83,15 @@ const INPUTS: [&str; 7] = [
 
 #[rustfmt::skip]
 pub fn variables() -> Vec<Variable> {
-    // The ranges of the same parameters of FlexiLoco's default vehicle.
-    let param = |name: &str, vr, unit, start, vehicle_name: &str, text: &str| {
-        let (min, max) = vehicle_range(vehicle_name);
-        Variable::real(name, vr, unit)
-            .parameter(Variability::Fixed, Start::Real(start))
-            .range(Some(min), Some(max))
-            .describe(text)
+    let d = SecondaryParams::default();
+    let geometry = VehicleParams::default();
+    // E_p and V_p as the vehicle geometry's geometry.Ep and geometry.Vp, under their own names.
+    let position = |name: &str, vr, vehicle_name: &str, text: &str| {
+        let mut p = parameter_named(&geometry, vehicle_name, vr);
+        p.name = name.into();
+        p.describe(text)
     };
+    let param = |name: &str, vr| parameter_named(&d, name, vr);
     let pose = [
         (vr::BOGIE_X, "m", "displacement R_bfx of the bogie frame relative to the body at the pivot"),
         (vr::BOGIE_Y, "m", "displacement R_bfy of the bogie frame relative to the body at the pivot"),
@@ -120,32 +110,23 @@ pub fn variables() -> Vec<Variable> {
         );
     }
     v.extend([
-        param("Ep", vr::EP, "m", 1.0, "geometry.Ep", "lateral distance E_p of the assemblies from the bogie axis (> 0)"),
-        param("Vp", vr::VP, "m", 0.2, "geometry.Vp", "longitudinal distance V_p of the assemblies from the pivot"),
-        param("spring.E", vr::SPRING_E, "Pa", 206e9, "spring.E", "Young's modulus E of the wire (> 0)"),
-        param("spring.G", vr::SPRING_G, "Pa", 79.3e9, "spring.G", "shear modulus G of the wire (> 0)"),
-        param("spring.d", vr::SPRING_WIRE_D, "m", 0.045, "spring.d", "wire diameter d (> 0)"),
-        param("spring.D", vr::SPRING_COIL_D, "m", 0.23, "spring.D", "mean coil diameter D (> 0)"),
-        param("spring.H", vr::SPRING_H, "m", 0.53, "spring.H", "loaded height H (> 0)"),
-        param("spring.n", vr::SPRING_N, "1", 5.0, "spring.n", "number of active coils n"),
-        param("pad.gamma", vr::PAD_GAMMA, "N.m/rad", PAD_GAMMA, "pad.gamma", "pad angular stiffness γ_p at zero tilt"),
+        position("Ep", vr::EP, "geometry.Ep", "lateral distance E_p of the assemblies from the bogie axis (> 0)"),
+        position("Vp", vr::VP, "geometry.Vp", "longitudinal distance V_p of the assemblies from the pivot"),
+        param("spring.E", vr::SPRING_E),
+        param("spring.G", vr::SPRING_G),
+        param("spring.d", vr::SPRING_WIRE_D),
+        param("spring.D", vr::SPRING_COIL_D),
+        param("spring.H", vr::SPRING_H),
+        param("spring.n", vr::SPRING_N),
+        param("pad.gamma", vr::PAD_GAMMA),
     ]);
     for i in 0..4u32 {
-        let name = format!("pad[{}].orientation", i + 1);
-        let text = "direction, from body x, in which the pad lets the coil tilt";
-        v.push(
-            Variable::real(name, vr::PAD_ORIENTATION + i, "rad")
-                .parameter(Variability::Fixed, Start::Real(0.0))
-                .range(Some(-PI), Some(PI))
-                .describe(text),
-        );
+        v.push(param(&format!("pad[{}].orientation", i + 1), vr::PAD_ORIENTATION + i));
     }
-    let gamma3 = PAD_GAMMA / (3.0 * 0.05 * 0.05);
-    let text = "cubic coefficient γ_3 of the pad moment γ_p·θ + γ_3·θ³ (0 = linear pad)";
-    v.push(param("pad.gamma3", vr::PAD_GAMMA3, "N.m/rad3", gamma3, "pad.gamma3", text));
+    v.push(param("pad.gamma3", vr::PAD_GAMMA3));
     v.push(
         Variable::boolean("pad.enabled", vr::PAD_ENABLED)
-            .parameter(Variability::Fixed, Start::Boolean(true))
+            .parameter(Variability::Fixed, Start::Boolean(d.pad.enabled))
             .describe("true: springs on tilting pads; false: fixed-end springs"),
     );
     v.push(
@@ -154,8 +135,8 @@ pub fn variables() -> Vec<Variable> {
             .describe("k_Δ table: empty = physics (eq. 3), else a file in resources/ or an absolute path"),
     );
     v.push(
-        Variable::enumeration("pad.model", vr::PAD_MODEL, &PAD_MODEL)
-            .parameter(Variability::Fixed, Start::Integer(1))
+        Variable::enumeration("pad.model", vr::PAD_MODEL, &FORCE_MODEL)
+            .parameter(Variability::Fixed, Start::Integer(item_of(&ForceModel::CHOICES, d.model)))
             .describe("force model of the assemblies"),
     );
     for i in 0..4u32 {

@@ -4,10 +4,12 @@
 //!
 //! Indices: i = 1..4 wheelsets from the front, j = 1 right, 2 left in running direction;
 //! track axes y left, z up. Wheelset i is at `s + axle[1].ahead − axle[i].behind` (`axle[1]`
-//! has no `behind`): defaults from the default vehicle (`flexiloco_vehicle.rs`).
+//! has no `behind`): defaults from the default vehicle ([`VehicleParams::default`]).
 
 use crate::fmi2::variables::{Enumeration, ModelInfo, Start, Variability, Variable};
-use crate::models::flexiloco::description::{vehicle_default, vehicle_range, TRACK_LENGTH};
+use crate::models::catalogued;
+use crate::models::flexiloco::description::TRACK_LENGTH;
+use crate::vehicle::params::VehicleParams;
 
 pub const INFO: ModelInfo = ModelInfo {
     model_name: "TrackIrregularity",
@@ -86,8 +88,8 @@ pub mod vr {
 /// Axle positions of the default vehicle: axle 1 ahead of the body centre, and axles 2–4
 /// behind axle 1 \[m\] (half the pivot distance plus half the wheelbase, etc.).
 pub fn default_axles() -> (f64, [f64; 3]) {
-    let a = vehicle_default("geometry.pivotDistance");
-    let b = vehicle_default("geometry.bogieWheelbase");
+    let g = VehicleParams::default().geometry;
+    let (a, b) = (g.pivot_distance, g.bogie_wheelbase);
     (0.5 * (a + b), [b, a, a + b])
 }
 
@@ -116,7 +118,7 @@ pub fn variables() -> Vec<Variable> {
     // positions within the length of the longest vehicle (FlexiLoco's ceiling of
     // `geometry.pivotDistance`); a run-in on a track of FlexiLoco's longest.
     let band = (0.0, 1000.0);
-    let body = vehicle_range("geometry.pivotDistance").1;
+    let body = catalogued(&VehicleParams::default(), "geometry.pivotDistance").0.max;
     v.extend([
         param("band.minWavelength", vr::MIN_WAVELENGTH, "m", 3.0, band,
               "shortest wavelength of the synthetic irregularity (> 0)"),

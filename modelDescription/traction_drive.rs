@@ -4,7 +4,8 @@
 //! `wheelset[i].torque` out. Values and sources: `src/traction/`.
 
 use crate::fmi2::variables::{ModelInfo, Start, Variability, Variable};
-use crate::models::flexiloco::description::{vehicle_default, vehicle_range};
+use crate::models::catalogued;
+use crate::vehicle::params::VehicleParams;
 
 pub const INFO: ModelInfo = ModelInfo {
     model_name: "TractionDrive",
@@ -46,7 +47,7 @@ const V0: f64 = 60.0 / 3.6;
 
 #[rustfmt::skip]
 pub fn variables() -> Vec<Variable> {
-    let r = vehicle_default("geometry.wheelRadius");
+    let (radius, r) = catalogued(&VehicleParams::default(), "geometry.wheelRadius");
     let mut v = Vec::new();
     let omega: Vec<String> = (1..=WHEELSETS).map(|i| format!("wheelset[{i}].omega")).collect();
     for (i, name) in omega.iter().enumerate() {
@@ -96,7 +97,7 @@ pub fn variables() -> Vec<Variable> {
               "starting tractive effort of the locomotive at the wheel rim (Siemens Vectron AC: 300 kN)"),
         param("traction.power", vr::POWER, "W", 6.4e6, 2e7,
               "power of the locomotive at the wheel rim above the base speed (Vectron AC: 6.4 MW)"),
-        param("wheelRadius", vr::WHEEL_RADIUS, "m", r, vehicle_range("geometry.wheelRadius").1,
+        param("wheelRadius", vr::WHEEL_RADIUS, "m", r, radius.max,
               "wheel radius (the default vehicle's)"),
         param("gear.ratio", vr::GEAR_RATIO, "1", 4.7, 20.0,
               "motor speed / wheelset speed (4000 1/min at 200 km/h on 1250 mm wheels)"),

@@ -3,7 +3,7 @@
 //! Railway vehicle dynamics of a 90 t four-axle (Bo'Bo') electric locomotive whose secondary
 //! suspension uses flexi-coil springs standing on tilting rubber-metal pads.
 //!
-//! The model library (`contact`, `suspension`, `track`, `vehicle`, `traction`, `solver`) is
+//! The model library (`catalogue`, `contact`, `suspension`, `track`, `vehicle`, `traction`, `solver`) is
 //! plain Rust and knows nothing of FMI. The generic `fmi2` glue knows no model; `models`
 //! binds each FMU's variable table to a library model, and this crate root hands the list of
 //! models to the glue's one export that needs it, `fmi2Instantiate`.
@@ -12,6 +12,7 @@
 //! *Modelling of flexi-coil springs with rubber-metal pads in a locomotive running gear*,
 //! Applied and Computational Mechanics 9 (2015), no. 1, pp. 21–30.
 
+pub mod catalogue;
 pub mod contact;
 pub mod fmi2;
 pub mod models;

@@ -126,7 +126,7 @@ fn c_importer_compiles_against_the_official_header_and_runs() {
     let x = run_importer(
         Command::new(&importer)
             .arg(&library)
-            .arg(ty.guid)
+            .arg(ty.guid())
             .args(["file:///tmp", "0.01", "0.001"])
             .arg(vr(ty, "x").to_string()),
     );
@@ -248,7 +248,7 @@ fn win64_binary_of_every_fmu_runs_under_wine_as_linux64_does() {
         let resources = dir.join("resources");
         let mut cmd = wine(&windows_path(&windows));
         cmd.arg(windows_path(&dir.join(format!("binaries/win64/{id}.dll"))))
-            .arg(ty.guid)
+            .arg(ty.guid())
             .arg(format!(
                 "file:///{}",
                 windows_path(&resources).replace('\\', "/")
@@ -260,7 +260,7 @@ fn win64_binary_of_every_fmu_runs_under_wine_as_linux64_does() {
         let child = cmd.spawn();
         let linux_run = Command::new(&linux)
             .arg(dir.join(format!("binaries/linux64/{id}.so")))
-            .arg(ty.guid)
+            .arg(ty.guid())
             .arg(format!("file://{}", resources.display()))
             .args(&times)
             .args(&args)

@@ -66,7 +66,7 @@ fn fastsim_published_case() {
 
 #[test]
 fn small_creepage_is_kalker_linear_theory() {
-    for (_, law) in CreepLaw::NAMED {
+    for law in CreepLaw::NAMED.map(|c| c.value) {
         // Pure creepages (Polach combines ξ and η through one resultant coefficient, so only
         // these are Kalker's limit for both laws).
         for &(xi, eta, phi) in &[
@@ -94,7 +94,7 @@ fn small_creepage_is_kalker_linear_theory() {
 
 #[test]
 fn large_creepage_saturates_at_mu_n_and_mirror_symmetry() {
-    for (_, law) in CreepLaw::NAMED {
+    for law in CreepLaw::NAMED.map(|c| c.value) {
         let f = law.forces(&case(3.0, 4.0, 0.0));
         let mag = f[0].hypot(f[1]);
         assert!((mag / (0.3 * 82e3) - 1.0).abs() < 0.01, "{law:?}: {mag}");

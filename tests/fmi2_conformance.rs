@@ -48,7 +48,7 @@ fn query(inst: &mut Instance, func: &str, kind: StatusKind) -> Status {
 fn a_status_the_slave_cannot_give_is_discarded_and_the_instance_steps_on() {
     for ty in MODELS {
         let id = ty.info.model_identifier;
-        let (mut inst, sink) = initialized(ty.guid);
+        let (mut inst, sink) = initialized(ty.guid());
         let h = ty.info.default_experiment.2;
         let mut t = 0.0;
         assert_eq!(inst.do_step(t, h), Status::Ok, "{id}: {:?}", sink.0);
@@ -86,7 +86,7 @@ fn a_status_the_slave_cannot_give_is_discarded_and_the_instance_steps_on() {
 
 #[test]
 fn status_queries_still_refuse_a_wrong_state_and_a_kind_that_is_none() {
-    let guid = MODELS[0].guid;
+    let guid = MODELS[0].guid();
     let (mut inst, sink) = instance(guid);
     let kind = StatusKind::LastSuccessfulTime as i32;
     assert_eq!(inst.real_status(kind), Err(Status::Error));
@@ -166,7 +166,7 @@ fn every_real_parameter_declares_its_range_and_refuses_what_lies_outside_by_name
     let mut checked = 0;
     for ty in MODELS {
         let id = ty.info.model_identifier;
-        let params = real_parameters(ty.model_description);
+        let params = real_parameters(&ty.description().unwrap().xml);
         assert!(!params.is_empty(), "{id}");
         for p in &params {
             let open = OPEN.iter().find(|o| o.0 == id && o.1 == p.name);
@@ -181,7 +181,7 @@ fn every_real_parameter_declares_its_range_and_refuses_what_lies_outside_by_name
             );
             for x in [1e30, -1e30] {
                 let inside = p.min.is_none_or(|m| x >= m) && p.max.is_none_or(|m| x <= m);
-                let (mut inst, sink) = instance(ty.guid);
+                let (mut inst, sink) = instance(ty.guid());
                 let set = inst.set_real(&[p.vr], &[x]);
                 let last = || {
                     sink.0

@@ -40,7 +40,7 @@ fn yaw(i: &mut Instance) -> f64 {
 
 #[test]
 fn a_ramp_within_the_step_gives_exactly_the_outputs_of_the_input_at_its_end() {
-    let guid = secondary_suspension::TYPE.guid;
+    let guid = secondary_suspension::TYPE.guid();
     let (mut ramp, _) = started(guid);
     // β from 2 mrad at 0.04 rad/s over h = 0.25 s: 12 mrad at the end; bogie.y at −0.1 m/s.
     assert_eq!(
@@ -71,7 +71,7 @@ fn a_ramp_within_the_step_gives_exactly_the_outputs_of_the_input_at_its_end() {
 
 #[test]
 fn set_real_keeps_the_derivative_reset_and_fmu_state_clear_it() {
-    let guid = secondary_suspension::TYPE.guid;
+    let guid = secondary_suspension::TYPE.guid();
     let (mut i, _) = started(guid);
     // Derivative first, then the value: both refer to the start of the step.
     assert_eq!(
@@ -104,7 +104,7 @@ fn set_real_keeps_the_derivative_reset_and_fmu_state_clear_it() {
 
 #[test]
 fn what_is_refused_and_why() {
-    let guid = secondary_suspension::TYPE.guid;
+    let guid = secondary_suspension::TYPE.guid();
     let refused = |vrs: &[u32], orders: &[i32], vals: &[f64], words: &str| {
         let (mut i, log) = started(guid);
         assert_eq!(
@@ -150,7 +150,7 @@ fn what_is_refused_and_why() {
         "2 value references, 1 orders",
     );
     // A model that does not interpolate.
-    let (mut osc, log) = started(linear_oscillator::TYPE.guid);
+    let (mut osc, log) = started(linear_oscillator::TYPE.guid());
     assert_eq!(
         osc.set_real_input_derivatives(&[5], &[1], &[1.0]),
         Status::Error
@@ -182,7 +182,7 @@ fn what_is_refused_and_why() {
 
 #[test]
 fn held_inputs_warn_and_a_bad_extrapolation_is_refused_before_the_step() {
-    let (mut i, log) = started(loco::TYPE.guid);
+    let (mut i, log) = started(loco::TYPE.guid());
     let rail = loco::description::vr::RAIL_DY;
     let v = loco::description::vr::V;
     // FlexiLoco holds v within a step: its derivative is ignored with a warning naming why.
@@ -197,7 +197,7 @@ fn held_inputs_warn_and_a_bad_extrapolation_is_refused_before_the_step() {
     );
     // An input extrapolated to a non-finite value (or outside [min, max]) at the end of
     // the step: the step is refused before it starts.
-    let (mut s, log) = started(secondary_suspension::TYPE.guid);
+    let (mut s, log) = started(secondary_suspension::TYPE.guid());
     assert_eq!(
         s.set_real_input_derivatives(&[vr::SPRING_FZ], &[1], &[1e308]),
         Status::Ok
@@ -215,7 +215,7 @@ fn held_inputs_warn_and_a_bad_extrapolation_is_refused_before_the_step() {
 /// ramp's values held over each step (a staircase).
 fn flexiloco_after_ramp(n: u32, ramp: bool) -> Vec<f64> {
     let d = loco::description::vr::RAIL_DY;
-    let (mut i, _) = started(loco::TYPE.guid);
+    let (mut i, _) = started(loco::TYPE.guid());
     let rate = 0.1;
     let h = 0.01 / f64::from(n);
     for k in 0..n {

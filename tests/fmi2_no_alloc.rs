@@ -17,7 +17,7 @@ static GLOBAL: Counting = Counting;
 #[test]
 fn set_step_get_allocates_nothing() {
     for ty in MODELS {
-        let mut inst = Instance::new(MODELS, ty.guid, None, None, true)
+        let mut inst = Instance::new(MODELS, ty.guid(), None, None, true)
             .map_err(|(_, e)| e)
             .unwrap();
         assert_eq!(inst.enter_initialization_mode(), Status::Ok);

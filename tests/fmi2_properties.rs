@@ -18,7 +18,7 @@ fn instance(guid: &str) -> (Instance, Collect) {
 
 /// A valid serialized state of LinearOscillator after a few steps.
 fn valid_bytes() -> Vec<u8> {
-    let (mut inst, _) = instance(linear_oscillator::TYPE.guid);
+    let (mut inst, _) = instance(linear_oscillator::TYPE.guid());
     assert_eq!(inst.enter_initialization_mode(), Status::Ok);
     assert_eq!(inst.exit_initialization_mode(), Status::Ok);
     assert_eq!(inst.do_step(0.0, 0.01), Status::Ok);
@@ -29,11 +29,11 @@ fn valid_bytes() -> Vec<u8> {
 #[test]
 fn serialized_state_round_trips() {
     let bytes = valid_bytes();
-    let guid = linear_oscillator::TYPE.guid;
+    let guid = linear_oscillator::TYPE.guid();
     let snap = deserialize(guid, &bytes).unwrap();
     assert_eq!(snap.phase, Phase::StepComplete);
     assert_eq!(serialize(guid, &snap), bytes);
-    assert!(deserialize(secondary_suspension::TYPE.guid, &bytes)
+    assert!(deserialize(secondary_suspension::TYPE.guid(), &bytes)
         .unwrap_err()
         .contains("model"));
 }
@@ -41,8 +41,8 @@ fn serialized_state_round_trips() {
 proptest! {
     #[test]
     fn random_bytes_are_refused(bytes in proptest::collection::vec(any::<u8>(), 0..400)) {
-        prop_assert!(deserialize(linear_oscillator::TYPE.guid, &bytes).is_err());
-        let (mut inst, log) = instance(linear_oscillator::TYPE.guid);
+        prop_assert!(deserialize(linear_oscillator::TYPE.guid(), &bytes).is_err());
+        let (mut inst, log) = instance(linear_oscillator::TYPE.guid());
         prop_assert_eq!(inst.deserialize_fmu_state(&bytes), Err(Status::Error));
         prop_assert!(log.0.borrow().iter().any(|(_, m)| m.starts_with("fmi2DeSerializeFMUstate")));
     }
@@ -53,13 +53,13 @@ proptest! {
         let mut bytes = valid_bytes();
         let i = at.index(bytes.len());
         bytes[i] ^= flip;
-        prop_assert!(deserialize(linear_oscillator::TYPE.guid, &bytes).is_err());
+        prop_assert!(deserialize(linear_oscillator::TYPE.guid(), &bytes).is_err());
     }
 
     #[test]
     fn truncated_or_extended_bytes_are_refused(cut in 1usize..60, extra in proptest::collection::vec(any::<u8>(), 1..20)) {
         let bytes = valid_bytes();
-        let guid = linear_oscillator::TYPE.guid;
+        let guid = linear_oscillator::TYPE.guid();
         prop_assert!(deserialize(guid, &bytes[..bytes.len() - cut.min(bytes.len())]).is_err());
         let mut longer = bytes.clone();
         longer.extend(extra);
@@ -188,11 +188,11 @@ proptest! {
 
     #[test]
     fn oscillator_state_machine(calls in proptest::collection::vec(call(), 0..40)) {
-        drive(linear_oscillator::TYPE.guid, &calls)?;
+        drive(linear_oscillator::TYPE.guid(), &calls)?;
     }
 
     #[test]
     fn suspension_state_machine(calls in proptest::collection::vec(call(), 0..40)) {
-        drive(secondary_suspension::TYPE.guid, &calls)?;
+        drive(secondary_suspension::TYPE.guid(), &calls)?;
     }
 }

@@ -11,8 +11,8 @@ use fmi_schema::fmi2::{Causality, Fmi2ModelDescription};
 #[test]
 fn descriptions_agree_with_the_tables() {
     for ty in MODELS {
-        let md = Fmi2ModelDescription::from_str(ty.model_description).expect("parse");
-        assert_eq!(md.guid, ty.guid);
+        let md = Fmi2ModelDescription::from_str(&ty.description().unwrap().xml).expect("parse");
+        assert_eq!(md.guid, ty.guid());
         let table = (ty.variables)();
         assert_eq!(md.model_variables.variables.len(), table.len());
         for (x, v) in md.model_variables.variables.iter().zip(&table) {

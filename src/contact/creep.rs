@@ -9,6 +9,7 @@
 //! (Kalker's simplified theory on a fixed grid) is about 100× slower.
 
 use super::creepage::CreepInput;
+use crate::catalogue::{choose, Choice};
 use super::fastsim::fastsim;
 use super::polach::{polach, polach_added_spin, PolachParams};
 
@@ -37,21 +38,27 @@ impl Default for CreepLaw {
 impl CreepLaw {
     /// The laws by name, as `contact.creepLaw` and `cargo xtask contact --creep-law` name them
     /// (default parameters).
-    pub const NAMED: [(&'static str, CreepLaw); 3] = [
-        (
-            "polachAddedSpin",
-            CreepLaw::PolachAddedSpin(PolachParams::DEFAULT),
-        ),
-        ("fastsim", CreepLaw::Fastsim),
-        ("polach", CreepLaw::Polach(PolachParams::DEFAULT)),
+    pub const NAMED: [Choice<CreepLaw>; 3] = [
+        Choice {
+            name: "polachAddedSpin",
+            doc: "Polach's creep part with the spin part added apart and the sum limited to mu N (fast, closed form; the closest of these to CONTACT in the Manchester benchmark A-2.2)",
+            value: CreepLaw::PolachAddedSpin(PolachParams::DEFAULT),
+        },
+        Choice {
+            name: "fastsim",
+            doc: "Kalker's FASTSIM on a 60 x 60 grid (slow)",
+            value: CreepLaw::Fastsim,
+        },
+        Choice {
+            name: "polach",
+            doc: "Polach's method as published: spin through the resultant creepage (fast, closed form)",
+            value: CreepLaw::Polach(PolachParams::DEFAULT),
+        },
     ];
 
     /// The law called `name` in [`CreepLaw::NAMED`].
     pub fn named(name: &str) -> Option<Self> {
-        Self::NAMED
-            .iter()
-            .find(|(n, _)| *n == name)
-            .map(|&(_, law)| law)
+        choose(&Self::NAMED, name)
     }
 
     /// Tangential force `[Fx, Fy]` \[N\] on the wheel in the contact plane (longitudinal,

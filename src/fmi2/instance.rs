@@ -111,10 +111,10 @@ impl Instance {
         logging_on: bool,
     ) -> Result<Instance, (Log, String)> {
         let log = Log::new(logger, logging_on);
-        let Some(ty) = types.iter().copied().find(|t| t.guid == guid) else {
+        let Some(ty) = types.iter().copied().find(|t| t.guid() == guid) else {
             let known: Vec<String> = types
                 .iter()
-                .map(|t| format!("{} {}", t.info.model_identifier, t.guid))
+                .map(|t| format!("{} {}", t.info.model_identifier, t.guid()))
                 .collect();
             let msg = format!(
                 "GUID {guid:?} is not one of this binary's ({})",

@@ -1,6 +1,7 @@
 //! FMI 2.0 co-simulation glue, generic over [`model::Model`]; knows nothing of railways.
 //!
-//! * [`variables`] — the variable table (the source of modelDescription.xml, see build.rs)
+//! * [`variables`] — the variable table, the source of modelDescription.xml ([`description`],
+//!   with the SI units of [`units`])
 //! * [`model`] — the trait a model implements and the value store
 //! * [`instance`], [`access`], [`state`] — the state machine, get/set checks, FMU states
 //! * [`derivatives`] — input derivatives (fmi2SetRealInputDerivatives)
@@ -9,6 +10,7 @@
 
 pub mod access;
 pub mod derivatives;
+pub mod description;
 #[cfg(feature = "fmi")]
 pub(crate) mod export;
 pub mod instance;
@@ -16,5 +18,6 @@ pub mod logger;
 pub mod model;
 pub mod state;
 pub mod state_bytes;
+pub mod units;
 pub mod uri;
 pub mod variables;

@@ -1,6 +1,9 @@
 //! The one small trait the glue drives, and the value store it hands to a model.
 
 use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
+
+use super::description::Description;
 
 use super::variables::{Base, Causality, ModelInfo, Start, Variable};
 
@@ -50,6 +53,52 @@ impl Values {
             self.boolean.len(),
             self.string.len(),
         ]
+    }
+}
+
+/// The values of a variable table looked up by variable name, to bind parameters by name.
+pub struct Named<'a> {
+    vars: &'a [Variable],
+    values: &'a Values,
+}
+
+impl<'a> Named<'a> {
+    /// `values` of the table `vars`.
+    pub fn new(vars: &'a [Variable], values: &'a Values) -> Self {
+        Self { vars, values }
+    }
+
+    /// The index of `name` in the store of its base type, if `name` is of base type `base`.
+    fn index(&self, name: &str, base: Base) -> Result<usize, String> {
+        match self.vars.iter().find(|v| v.name == name) {
+            Some(v) if v.kind.base() == base => Ok(v.vr as usize),
+            Some(v) => Err(format!(
+                "{name} is a {}, not a {}",
+                v.kind.base().name(),
+                base.name()
+            )),
+            None => Err(format!("the table has no variable {name:?}")),
+        }
+    }
+
+    /// The Real `name`.
+    pub fn real(&self, name: &str) -> Result<f64, String> {
+        Ok(self.values.real[self.index(name, Base::Real)?])
+    }
+
+    /// The Integer (or Enumeration) `name`.
+    pub fn integer(&self, name: &str) -> Result<i32, String> {
+        Ok(self.values.integer[self.index(name, Base::Integer)?])
+    }
+
+    /// The Boolean `name`.
+    pub fn boolean(&self, name: &str) -> Result<bool, String> {
+        Ok(self.values.boolean[self.index(name, Base::Boolean)?])
+    }
+
+    /// The String `name`.
+    pub fn string(&self, name: &str) -> Result<&'a str, String> {
+        Ok(&self.values.string[self.index(name, Base::String)?])
     }
 }
 
@@ -160,16 +209,13 @@ impl<A: Algebraic> Model for Memoryless<A> {
 pub type Build = fn(&Values, &Resources) -> Result<Box<dyn Model>, String>;
 
 /// The [`ModelType`] of the FMU `$id` (its modelIdentifier), from the module `description`
-/// in scope (the variable table), the generated `$id.xml` and `$id.guid`, the
-/// documentation `modelDescription/$id.html`, and the model's `build` and
-/// `write_resources` functions.
+/// in scope (the variable table), the documentation `modelDescription/$id.html`, and the
+/// model's `build` and `write_resources` functions.
 #[macro_export]
 macro_rules! model_type {
     ($id:literal, $build:expr, $write_resources:expr) => {
         $crate::fmi2::model::ModelType {
             info: &description::INFO,
-            guid: include!(concat!(env!("OUT_DIR"), "/", $id, ".guid")),
-            model_description: include_str!(concat!(env!("OUT_DIR"), "/", $id, ".xml")),
             variables: description::variables,
             build: $build,
             write_resources: $write_resources,
@@ -179,6 +225,7 @@ macro_rules! model_type {
                 $id,
                 ".html"
             )),
+            description: std::sync::OnceLock::new(),
         }
     };
 }
@@ -186,17 +233,30 @@ macro_rules! model_type {
 /// One FMU this binary serves: found by its GUID at fmi2Instantiate.
 pub struct ModelType {
     pub info: &'static ModelInfo,
-    pub guid: &'static str,
-    pub model_description: &'static str,
     pub variables: fn() -> Vec<Variable>,
     pub build: Build,
     /// Writes the files of the FMU's `resources/` folder into the given folder.
     pub write_resources: fn(&Path) -> Result<(), String>,
     /// The hand-written part of `documentation/index.html` (HTML body content).
     pub documentation: &'static str,
+    /// modelDescription.xml and GUID, written from the table at first use.
+    pub description: OnceLock<Result<Description, String>>,
 }
 
 impl ModelType {
+    /// modelDescription.xml and the GUID, or why the variable table is refused.
+    pub fn description(&self) -> Result<&Description, &str> {
+        let d = self
+            .description
+            .get_or_init(|| Description::of(self.info, &(self.variables)()));
+        d.as_ref().map_err(String::as_str)
+    }
+
+    /// The GUID (empty if the variable table is refused, so that no GUID matches it).
+    pub fn guid(&self) -> &str {
+        self.description().map_or("", |d| d.guid.as_str())
+    }
+
     /// The value references of the Real variables of causality `c`, in table order.
     pub fn reals(&self, c: Causality) -> Vec<u32> {
         (self.variables)()

@@ -85,7 +85,7 @@ impl Instance {
 
     pub fn serialize_fmu_state(&mut self, handle: Handle) -> Result<Vec<u8>, Status> {
         let i = self.position("fmi2SerializeFMUstate", handle)?;
-        Ok(state_bytes::serialize(self.ty.guid, &self.states[i]))
+        Ok(state_bytes::serialize(self.ty.guid(), &self.states[i]))
     }
 
     /// fmi2DeSerializeFMUstate: checks the bytes and their fit to this model, then keeps
@@ -93,7 +93,7 @@ impl Instance {
     pub fn deserialize_fmu_state(&mut self, bytes: &[u8]) -> Result<Handle, Status> {
         const F: &str = "fmi2DeSerializeFMUstate";
         self.guard(F, allowed::ANY)?;
-        let snap = state_bytes::deserialize(self.ty.guid, bytes).and_then(|s| {
+        let snap = state_bytes::deserialize(self.ty.guid(), bytes).and_then(|s| {
             self.check_snapshot(&s)?;
             Ok(s)
         });

@@ -1,7 +1,7 @@
-//! The variable table of an FMU: the one source of truth from which `build.rs` writes
+//! The variable table of an FMU: the one source of truth from which [`super::description`] writes
 //! modelDescription.xml and its GUID, and against which the glue checks every get and set.
 //!
-//! This file is plain data with no dependencies: `build.rs` includes it as a module too.
+//! This file is plain data with no dependencies.
 
 /// FMI 2.0 `causality`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

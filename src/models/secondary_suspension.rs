@@ -7,10 +7,10 @@ pub mod description;
 
 use std::path::Path;
 
-use crate::fmi2::model::{self, Algebraic, Memoryless, Model, ModelType, Resources, Values};
+use super::{bind, chosen};
+use crate::fmi2::model::{self, Algebraic, Memoryless, Model, ModelType, Named, Resources, Values};
 use crate::suspension::{
-    BogieForces, BogiePose, BogieSecondary, CharacteristicSource, CoilSpring, ForceModel,
-    PadParams, SecondaryParams,
+    BogieForces, BogiePose, BogieSecondary, CharacteristicSource, ForceModel, SecondaryParams,
 };
 use description::vr;
 
@@ -19,31 +19,17 @@ pub static TYPE: ModelType = crate::model_type!("SecondarySuspension", build, wr
 /// The default characteristic, shipped in `resources/` for `pad.table`.
 pub const DEFAULT_TABLE: &str = "pad_characteristic.csv";
 
-/// The parameters as the library takes them.
-pub fn params(values: &Values) -> SecondaryParams {
-    let r = |i: u32| values.real[i as usize];
-    SecondaryParams {
-        ep: r(vr::EP),
-        vp: r(vr::VP),
-        spring: CoilSpring {
-            e: r(vr::SPRING_E),
-            g: r(vr::SPRING_G),
-            d: r(vr::SPRING_WIRE_D),
-            dm: r(vr::SPRING_COIL_D),
-            n: r(vr::SPRING_N),
-            h: r(vr::SPRING_H),
-        },
-        pad: PadParams {
-            enabled: values.boolean[vr::PAD_ENABLED as usize],
-            gamma: r(vr::PAD_GAMMA),
-            gamma3: r(vr::PAD_GAMMA3),
-        },
-        orientation: [0, 1, 2, 3].map(|i| r(vr::PAD_ORIENTATION + i)),
-        model: match values.integer[vr::PAD_MODEL as usize] {
-            2 => ForceModel::Orthotropic,
-            _ => ForceModel::Collinear,
-        },
-    }
+/// The parameters as the library takes them, bound by name; the error names the parameter.
+pub fn params(values: &Values) -> Result<SecondaryParams, String> {
+    let vars = description::variables();
+    let p = Named::new(&vars, values);
+    let mut s = SecondaryParams::default();
+    bind(&p, &mut s)?;
+    s.ep = p.real("Ep")?;
+    s.vp = p.real("Vp")?;
+    s.pad.enabled = p.boolean("pad.enabled")?;
+    s.model = chosen(&p, "pad.model", &ForceModel::CHOICES)?;
+    Ok(s)
 }
 
 struct Suspension {
@@ -53,17 +39,9 @@ struct Suspension {
 }
 
 fn build(values: &Values, resources: &Resources) -> Result<Box<dyn Model>, String> {
-    let p = params(values);
-    let positive = [
-        ("Ep", p.ep),
-        ("spring.E", p.spring.e),
-        ("spring.G", p.spring.g),
-        ("spring.d", p.spring.d),
-        ("spring.D", p.spring.dm),
-        ("spring.H", p.spring.h),
-    ];
-    if let Some((name, x)) = positive.iter().find(|(_, x)| *x <= 0.0) {
-        return Err(format!("{name} = {x}: must be > 0"));
+    let p = params(values)?;
+    if p.ep <= 0.0 {
+        return Err(format!("Ep = {}: must be > 0", p.ep));
     }
     let table = &values.string[vr::PAD_TABLE as usize];
     let source = if table.is_empty() {
@@ -150,7 +128,7 @@ mod tests {
     fn start_values_are_the_library_defaults() {
         let vars = description::variables();
         check_table(&vars).unwrap();
-        assert_eq!(params(&Values::start(&vars)), SecondaryParams::default());
+        assert_eq!(params(&Values::start(&vars)).unwrap(), SecondaryParams::default());
     }
 
     #[test]

@@ -3,6 +3,7 @@
 use super::rosenbrock::{RosenbrockTableau, ROS34PW2};
 use super::tableau::{Tableau, BOGACKI_SHAMPINE_32, DORMAND_PRINCE_54};
 use super::SolveError;
+use crate::catalogue::Choice;
 
 /// The integration method: an explicit embedded pair or a linearly implicit Rosenbrock-W
 /// method.
@@ -24,6 +25,30 @@ pub enum Method {
 }
 
 impl Method {
+    /// The methods by name (as `solver.method` names them).
+    pub const CHOICES: [Choice<Method>; 4] = [
+        Choice {
+            name: "ros34pw2",
+            doc: "Rosenbrock-W ROS34PW2 3(2), linearly implicit: no stability bound from the stiff wheel-rail modes",
+            value: Method::Ros34Pw2,
+        },
+        Choice {
+            name: "bogackiShampine32",
+            doc: "explicit Bogacki-Shampine 3(2): bounded by the stiff wheel-rail modes to steps near 1 ms, about half the work per step (pays where the motion needs such steps anyway, e.g. on irregular track)",
+            value: Method::BogackiShampine32,
+        },
+        Choice {
+            name: "dormandPrince54",
+            doc: "explicit Dormand-Prince 5(4) (tight tolerances)",
+            value: Method::DormandPrince54,
+        },
+        Choice {
+            name: "auto",
+            doc: "ROS34PW2 where stiffness bounds the step, Bogacki-Shampine 3(2) where the motion needs steps short enough for it (e.g. on irregular track), switched by a stiffness estimate",
+            value: Method::Auto,
+        },
+    ];
+
     /// The Butcher tableau of an explicit pair (`None` for a Rosenbrock method).
     pub fn tableau(self) -> Option<&'static Tableau> {
         match self {

@@ -11,6 +11,7 @@ use super::kinematics::{assemblies, AssemblyGeometry, BogiePose, SIDES};
 use super::physics::PhysicsCharacteristic;
 use super::spring::CoilSpring;
 use super::table::{self, TableCharacteristic};
+use crate::catalogue::Choice;
 
 /// How the force of an assembly follows from its deformation.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -22,6 +23,22 @@ pub enum ForceModel {
     /// and 90° axes each follow eq. (11) with the characteristic at β_p = 0° and 90°, so force
     /// and deformation need not be collinear (and the force derives from a potential).
     Orthotropic,
+}
+
+impl ForceModel {
+    /// The models by name (as `pad.model` names them).
+    pub const CHOICES: [Choice<ForceModel>; 2] = [
+        Choice {
+            name: "collinear",
+            doc: "force along the deformation, F = integral of k_Δ (eq. 11)",
+            value: ForceModel::Collinear,
+        },
+        Choice {
+            name: "orthotropic",
+            doc: "components along the pad's 0° and 90° axes, each by eq. (11)",
+            value: ForceModel::Orthotropic,
+        },
+    ];
 }
 
 /// Where the lateral characteristic k_Δ(F_z, β_p, Δ) comes from.

@@ -26,6 +26,7 @@
 //! ```
 
 mod bogie;
+mod catalogue;
 pub mod characteristic;
 mod error;
 mod grid;

@@ -3,7 +3,7 @@
 use super::config::{Limits, SpeedHold, VehicleConfig};
 use super::error::VehicleError;
 use super::layout::{Stations, WHEELSETS};
-use super::params::{StaticLoads, VehicleParams};
+use super::params::{Catalogue, StaticLoads, VehicleParams};
 use super::report::Report;
 use crate::contact::{ContactTable, RailDisplacement, Running, WheelsetPose, WheelsetRates};
 use crate::suspension::{BogieSecondary, SecondaryParams};
@@ -72,7 +72,7 @@ impl Model {
     /// Builds everything (allocates: contact table storage, characteristic; the table's nodes
     /// are searched as the run first needs them, see [`ContactTable`]).
     pub fn new(cfg: &VehicleConfig) -> Result<Self, VehicleError> {
-        cfg.params.validate()?;
+        cfg.params.check_all()?;
         check_config(cfg)?;
         let v = check_speed(cfg.speed)?;
         let track = Track::new(cfg.track)?;

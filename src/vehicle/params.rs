@@ -1,6 +1,6 @@
 //! The default vehicle parameter set: one struct tree, every value named,
-//! with its unit, its rule, its plausible ceiling and its source or reasoning in [`VehicleParams::entries`] — the single
-//! definition that feeds the FMU start values and the documentation.
+//! with its unit, its rule, its plausible ceiling and its source or reasoning in its
+//! [`Catalogue`] — the single definition that feeds the FMU start values and the documentation.
 //!
 //! Topology the set describes (15 rigid bodies): the car body, two bogie frames, four
 //! wheelsets, four fully suspended traction motors and four drive units (hollow shaft with
@@ -17,10 +17,9 @@ mod catalogue;
 #[cfg(test)]
 mod tests;
 
-pub use catalogue::{ParamInfo, Rule};
+pub use crate::catalogue::{Catalogue, ParamError, ParamInfo, Rule};
 
 use crate::track::STANDARD_GRAVITY;
-use std::fmt;
 
 /// Bogies per vehicle.
 pub const BOGIES: usize = 2;
@@ -193,53 +192,6 @@ pub struct VehicleParams {
     pub drive_coupling: DriveCoupling,
 }
 
-/// A parameter broke its rule, or a name is unknown.
-#[derive(Debug, Clone, PartialEq)]
-pub enum ParamError {
-    /// The value breaks the rule of the named parameter.
-    Invalid {
-        /// Structured name, e.g. `body.mass`.
-        name: &'static str,
-        /// The value given.
-        value: f64,
-        /// The rule.
-        rule: Rule,
-    },
-    /// The value lies above the named parameter's plausible ceiling.
-    AboveMax {
-        /// Structured name, e.g. `body.mass`.
-        name: &'static str,
-        /// The value given.
-        value: f64,
-        /// The ceiling ([`ParamInfo::max`]).
-        max: f64,
-        /// The parameter's SI unit.
-        unit: &'static str,
-    },
-    /// No parameter has this name.
-    Unknown(String),
-}
-
-impl fmt::Display for ParamError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::Invalid { name, value, rule } => write!(f, "{name} = {value}: must be {rule}"),
-            Self::AboveMax {
-                name,
-                value,
-                max,
-                unit,
-            } => write!(
-                f,
-                "{name} = {value}: must be at most {max} {unit} (more than any locomotive of this kind)"
-            ),
-            Self::Unknown(name) => write!(f, "unknown vehicle parameter {name:?}"),
-        }
-    }
-}
-
-impl std::error::Error for ParamError {}
-
 /// Static forces on straight level track \[N\].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StaticLoads {
@@ -275,41 +227,5 @@ impl VehicleParams {
             primary_spring: primary,
             wheel: primary + 0.5 * self.wheelset.mass * g,
         }
-    }
-
-    /// Checks every value against its rule; the error names the first offender.
-    pub fn validate(&self) -> Result<(), ParamError> {
-        self.entries()
-            .into_iter()
-            .try_for_each(|(info, value)| info.check(value).map(|_| ()))
-    }
-
-    /// Every parameter with its metadata and current value, in documentation order.
-    pub fn entries(&self) -> Vec<(&'static ParamInfo, f64)> {
-        let mut copy = *self;
-        copy.fields_mut()
-            .into_iter()
-            .map(|(info, v)| (info, *v))
-            .collect()
-    }
-
-    /// Value of the parameter `name`.
-    pub fn get(&self, name: &str) -> Result<f64, ParamError> {
-        self.entries()
-            .into_iter()
-            .find(|(info, _)| info.name == name)
-            .map(|(_, v)| v)
-            .ok_or_else(|| ParamError::Unknown(name.to_owned()))
-    }
-
-    /// Sets the parameter `name` after checking its rule; nothing changes on an error.
-    pub fn set(&mut self, name: &str, value: f64) -> Result<(), ParamError> {
-        let (info, slot) = self
-            .fields_mut()
-            .into_iter()
-            .find(|(info, _)| info.name == name)
-            .ok_or_else(|| ParamError::Unknown(name.to_owned()))?;
-        *slot = info.check(value)?;
-        Ok(())
     }
 }

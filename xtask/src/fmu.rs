@@ -95,6 +95,7 @@ pub fn run_script(args: &[String], script: &str, models: &[&str]) -> Result<()> 
 
 fn package(ty: &ModelType, so: &Path, dll: Option<&Path>, path: &Path) -> Result<()> {
     let id = ty.info.model_identifier;
+    let description = ty.description()?;
     let read = |p: &Path| std::fs::read(p).map_err(|e| format!("{}: {e}", p.display()));
     let binary = read(so)?;
     let dll = dll.map(read).transpose()?;
@@ -109,7 +110,7 @@ fn package(ty: &ModelType, so: &Path, dll: Option<&Path>, path: &Path) -> Result
         zip.write_all(bytes)
             .map_err(|e| format!("{}: {name}: {e}", path.display()))
     };
-    add("modelDescription.xml", ty.model_description.as_bytes())?;
+    add("modelDescription.xml", description.xml.as_bytes())?;
     add(&format!("binaries/linux64/{id}.so"), &binary)?;
     if let Some(dll) = &dll {
         add(&format!("binaries/win64/{id}.dll"), dll)?;
@@ -197,7 +198,7 @@ fn documentation(ty: &ModelType, win64: bool) -> String {
         equations::CITATION,
         equations::link(ty.documentation),
         equations::link(&rows),
-        ty.guid
+        ty.guid()
     )
 }
 

@@ -20,6 +20,7 @@ mod sensitivity;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+use flexiloco::catalogue::Catalogue;
 use flexiloco::vehicle::modes::{critical, track, Branch, ModalAnalysis, Spectrum};
 use flexiloco::vehicle::VehicleConfig;
 

@@ -324,7 +324,7 @@ mod tests {
     fn a_panic_becomes_fatal_with_its_message_logged() {
         let seen = Rc::new(RefCell::new(Vec::new()));
         let sink = Box::new(Sink(seen.clone()));
-        let guid = linear_oscillator::TYPE.guid;
+        let guid = linear_oscillator::TYPE.guid();
         static MODELS: [&ModelType; 1] = [&linear_oscillator::TYPE];
         let instance = Instance::new(&MODELS, guid, None, Some(sink), false).map_err(|(_, e)| e);
         let slave = Box::new(Slave {

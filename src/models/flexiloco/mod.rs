@@ -18,78 +18,48 @@ mod tests;
 use std::cell::OnceCell;
 use std::path::Path;
 
-use crate::contact::{CreepLaw, PolachParams};
-use crate::fmi2::model::{Model, ModelType, Resources, StepError, Values};
+use super::{bind, chosen};
+use crate::contact::CreepLaw;
+use crate::fmi2::model::{Model, ModelType, Named, Resources, StepError, Values};
 use crate::solver::Method;
-use crate::suspension::{CharacteristicSource, CoilSpring, ForceModel, PadParams};
+use crate::suspension::{CharacteristicSource, ForceModel};
 use crate::track::{CurveDirection, RailDisplacements, TrackParams, WheelSide, WHEELSETS};
 use crate::vehicle::{layout::STATES, Locomotive, Outputs, VehicleConfig};
 use description::{vr, BOGIES, SPRINGS};
 
 pub static TYPE: ModelType = crate::model_type!("FlexiLoco", build, write_resources);
 
-/// The configuration the parameter values describe; the error names the parameter.
+/// The configuration the parameter values describe, bound by name; the error names the
+/// parameter.
 pub fn config(values: &Values) -> Result<VehicleConfig, String> {
-    let r = |i: u32| values.real[i as usize];
-    let int = |i: u32| values.integer[i as usize];
+    let vars = description::variables();
+    let p = Named::new(&vars, values);
     let mut cfg = VehicleConfig::default();
-    for ((name, ..), n) in description::vehicle::VEHICLE.iter().zip(0..) {
-        cfg.params
-            .set(name, r(vr::VEHICLE + n))
-            .map_err(|e| e.to_string())?;
-    }
-    let g = &cfg.params.geometry;
+    bind(&p, &mut cfg.params)?;
     let s = &mut cfg.secondary;
+    bind(&p, s)?;
+    let g = &cfg.params.geometry;
     s.ep = g.secondary_lateral_half_spacing;
     s.vp = g.secondary_longitudinal_half_spacing;
-    let sp = |n: u32| r(vr::SPRING_PAD + n);
-    s.spring = CoilSpring {
-        e: sp(0),
-        g: sp(1),
-        d: sp(2),
-        dm: sp(3),
-        h: sp(4),
-        n: sp(5),
-    };
-    s.pad = PadParams {
-        enabled: values.boolean[vr::PADS_ENABLED as usize],
-        gamma: sp(6),
-        gamma3: sp(7),
-    };
-    s.orientation = core::array::from_fn(|k| r(vr::PAD_ORIENTATION + k as u32));
-    s.model = match int(vr::PAD_MODEL) {
-        2 => ForceModel::Orthotropic,
-        _ => ForceModel::Collinear,
-    };
+    s.pad.enabled = p.boolean("pads.enabled")?;
+    s.model = chosen(&p, "pad.model", &ForceModel::CHOICES)?;
     cfg.track = TrackParams {
-        radius: r(vr::TRACK_RADIUS),
-        cant: r(vr::TRACK_CANT),
-        straight_length: r(vr::TRACK_STRAIGHT),
-        transition_length: r(vr::TRACK_TRANSITION),
-        arc_length: r(vr::TRACK_ARC),
-        direction: match int(vr::TRACK_DIRECTION) {
-            1 => CurveDirection::Right,
-            -1 => CurveDirection::Left,
-            d => return Err(format!("track.direction = {d}: must be +1 or -1")),
-        },
+        radius: p.real("track.radius")?,
+        cant: p.real("track.cant")?,
+        straight_length: p.real("track.straightLength")?,
+        transition_length: p.real("track.transitionLength")?,
+        arc_length: p.real("track.arcLength")?,
+        direction: CurveDirection::from_sign(p.integer("track.direction")?)
+            .map_err(|e| e.to_string())?,
     };
-    cfg.start = r(vr::TRACK_START);
-    cfg.contact.friction = r(vr::FRICTION);
-    cfg.contact.creep_law = match int(vr::CREEP_LAW) {
-        2 => CreepLaw::Fastsim,
-        3 => CreepLaw::Polach(PolachParams::default()),
-        _ => CreepLaw::PolachAddedSpin(PolachParams::default()),
-    };
-    cfg.solver.rel_tolerance = r(vr::SOLVER_RTOL);
-    cfg.solver.abs_tolerance = r(vr::SOLVER_ATOL);
-    cfg.solver.method = match int(vr::SOLVER_METHOD) {
-        2 => Method::BogackiShampine32,
-        3 => Method::DormandPrince54,
-        4 => Method::Auto,
-        _ => Method::Ros34Pw2,
-    };
-    cfg.solver.interpolate = values.boolean[vr::SOLVER_INTERPOLATE as usize];
-    cfg.speed = r(vr::V);
+    cfg.start = p.real("track.startDistance")?;
+    cfg.contact.friction = p.real("friction")?;
+    cfg.contact.creep_law = chosen(&p, "contact.creepLaw", &CreepLaw::NAMED)?;
+    cfg.solver.rel_tolerance = p.real("solver.relTolerance")?;
+    cfg.solver.abs_tolerance = p.real("solver.absTolerance")?;
+    cfg.solver.method = chosen(&p, "solver.method", &Method::CHOICES)?;
+    cfg.solver.interpolate = p.boolean("solver.interpolate")?;
+    cfg.speed = p.real("v")?;
     Ok(cfg)
 }
 
@@ -109,6 +79,7 @@ fn build(values: &Values, resources: &Resources) -> Result<Box<dyn Model>, Strin
         ramp: values.boolean[vr::RAILS_RAMP as usize],
         ramp_from: Rails::default(),
         state: OnceCell::new(),
+        omega_at: description::omega() as usize,
     };
     me.apply_inputs(values)?;
     me.ramp_from = (me.held.dy, me.held.dz);
@@ -159,6 +130,8 @@ struct Loco {
     /// The FMU state numbers of the current state (see [`snapshot`]), made when first asked
     /// for (fmi2GetFMUstate), so that stepping allocates nothing.
     state: OnceCell<Vec<f64>>,
+    /// The value reference of `wheelset[1].omega`.
+    omega_at: usize,
 }
 
 impl Loco {
@@ -267,12 +240,12 @@ impl Loco {
         if self.loco.time() > start {
             self.ramp_from = (self.held.dy, self.held.dz);
         }
-        write_outputs(self.loco.outputs(), values);
+        write_outputs(self.loco.outputs(), self.omega_at, values);
         result
     }
 }
 
-fn write_outputs(o: &Outputs, values: &mut Values) {
+fn write_outputs(o: &Outputs, omega_at: usize, values: &mut Values) {
     let out = &mut values.real;
     for (i, ws) in o.wheelsets.iter().enumerate() {
         for (j, w) in ws.wheels.iter().enumerate() {
@@ -281,7 +254,7 @@ fn write_outputs(o: &Outputs, values: &mut Values) {
         }
         let at = (vr::WHEELSET_OUT as usize) + 3 * i;
         out[at..at + 3].copy_from_slice(&[ws.sum_y, ws.y, ws.yaw]);
-        out[vr::OMEGA as usize + i] = ws.omega;
+        out[omega_at + i] = ws.omega;
     }
     for (b, bo) in o.bogies.iter().enumerate().take(BOGIES as usize) {
         let at = (vr::BOGIE_OUT as usize) + 3 * b;

@@ -1,15 +1,17 @@
-//! The catalogue of vehicle parameters: name, unit, rule, and the source or reasoning of the
-//! default value. The defaults themselves are in [`VehicleParams::default`].
+//! The catalogue of vehicle parameters: name, unit, rule, ceiling, and the source or reasoning
+//! of the default value; the defaults themselves in [`VehicleParams::default`] (the positions
+//! E_p, V_p of the spring/pad assemblies are [`SecondaryParams::default`]'s).
 //!
 //! Mass budget (90.0 t): body 59.5 t (so each of the eight secondary springs carries
 //! 59.5 t·g/8 = 72.9 kN, the paper's 73 kN static load of Fig. 3), two bogies of 15.25 t each:
 //! frame 5.25 t, two wheelsets 2.2 t, two motors 2.3 t, two drive units 0.5 t.
 
 use super::{
-    DriveCoupling, Geometry, LateralStops, MotorSuspension, ParamError, PrimarySuspension,
-    RigidBody, SecondaryDampers, TractionRod, VehicleParams, YawDamper,
+    DriveCoupling, Geometry, LateralStops, MotorSuspension, PrimarySuspension, RigidBody,
+    SecondaryDampers, TractionRod, VehicleParams, YawDamper,
 };
-use std::fmt;
+use crate::catalogue::{catalogue, Catalogue, ParamInfo};
+use crate::suspension::SecondaryParams;
 
 // Plausible ceilings of the parameters: finite, above every value a locomotive of this kind
 // can have, so that a unit slip (mm for m, t for kg) or an absurd value is refused by name
@@ -50,86 +52,16 @@ const PLAY: f64 = 0.1;
 /// stop.
 const PROGRESSION: f64 = 1.0;
 
-/// What a value must satisfy.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Rule {
-    /// Finite and > 0.
-    Positive,
-    /// Finite and ≥ 0.
-    NonNegative,
-}
-
-impl fmt::Display for Rule {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(match self {
-            Self::Positive => "finite and > 0",
-            Self::NonNegative => "finite and >= 0",
-        })
-    }
-}
-
-/// Metadata of one parameter.
-#[derive(Debug, PartialEq)]
-pub struct ParamInfo {
-    /// Structured name (FMU parameter name), e.g. `body.mass`.
-    pub name: &'static str,
-    /// SI unit.
-    pub unit: &'static str,
-    /// Validity rule.
-    pub rule: Rule,
-    /// Plausible ceiling, in `unit` (inclusive): one of the constants below, each with its
-    /// reason.
-    pub max: f64,
-    /// Meaning, and the source or reasoning of the default value.
-    pub doc: &'static str,
-}
-
-impl ParamInfo {
-    /// `Ok(value)` if the value satisfies the rule and is at most [`ParamInfo::max`].
-    pub fn check(&'static self, value: f64) -> Result<f64, ParamError> {
-        let ok = value.is_finite()
-            && match self.rule {
-                Rule::Positive => value > 0.0,
-                Rule::NonNegative => value >= 0.0,
-            };
-        if !ok {
-            return Err(ParamError::Invalid {
-                name: self.name,
-                value,
-                rule: self.rule,
-            });
-        }
-        if value > self.max {
-            return Err(ParamError::AboveMax {
-                name: self.name,
-                value,
-                max: self.max,
-                unit: self.unit,
-            });
-        }
-        Ok(value)
-    }
-}
-
-/// `name unit rule max ceiling => field, doc;` entries into `(&'static ParamInfo, &mut f64)` pairs.
-macro_rules! catalogue {
-    ($($name:literal $unit:literal $rule:ident max $max:ident => $field:expr, $doc:literal;)*) => {
-        vec![$((
-            &ParamInfo { name: $name, unit: $unit, rule: Rule::$rule, max: $max, doc: $doc },
-            &mut $field,
-        )),*]
-    };
-}
-
 impl Default for VehicleParams {
     fn default() -> Self {
+        let secondary = SecondaryParams::default();
         Self {
             geometry: Geometry {
                 wheel_radius: 0.625,
                 bogie_wheelbase: 2.5,
                 pivot_distance: 8.7,
-                secondary_lateral_half_spacing: 1.0,
-                secondary_longitudinal_half_spacing: 0.2,
+                secondary_lateral_half_spacing: secondary.ep,
+                secondary_longitudinal_half_spacing: secondary.vp,
                 secondary_lower_seat_height: 0.9,
                 primary_lateral_half_spacing: 1.0,
                 body_cg_height: 1.75,
@@ -211,9 +143,8 @@ impl Default for VehicleParams {
     }
 }
 
-impl VehicleParams {
-    /// Every parameter with a mutable reference to its value, in documentation order.
-    pub(super) fn fields_mut(&mut self) -> Vec<(&'static ParamInfo, &mut f64)> {
+impl Catalogue for VehicleParams {
+    fn fields_mut(&mut self) -> Vec<(&'static ParamInfo, &mut f64)> {
         let (g, p) = (&mut self.geometry, &mut self.primary);
         let (yd, ls) = (&mut self.yaw_damper, &mut self.lateral_stops);
         let (m, d) = (&mut self.motor_suspension, &mut self.drive_coupling);

@@ -5,7 +5,7 @@ use super::*;
 #[test]
 fn defaults_are_valid_and_make_fifteen_bodies() {
     let p = VehicleParams::default();
-    p.validate().unwrap();
+    p.check_all().unwrap();
     assert_eq!(BODIES, 15);
     assert_eq!(p.entries().len(), 57);
 }
@@ -67,7 +67,7 @@ fn get_set_and_validation_name_the_parameter() {
     );
     p.wheelset.iyy = f64::INFINITY;
     assert!(p
-        .validate()
+        .check_all()
         .unwrap_err()
         .to_string()
         .starts_with("wheelset.Iyy = inf"));

@@ -1,5 +1,5 @@
 //! Unit definitions for modelDescription.xml: every unit a variable table may use, with its
-//! SI base-unit exponents (kg, m, s, A, K, mol, cd, rad). `build.rs` declares exactly the
+//! SI base-unit exponents (kg, m, s, A, K, mol, cd, rad). The description declares exactly the
 //! units the table uses and refuses a unit missing here.
 
 /// (unit name, exponents of kg, m, s, A, K, mol, cd, rad)
