@@ -1,36 +1,19 @@
-//! `cargo xtask contact`: rigid contact geometry (GENSYS "KPF") of a wheel/rail pair, or
-//! (`--manchester`) the Manchester contact benchmark A-2.2 with forces against CONTACT.
-//!
-//! Geometry options: `--wheel FILE` (.prw/.csv, default S1002), `--rail FILE` (.prr/.csv,
-//! default 60E1), `--gauge MM` (1435), `--inclination N` for 1:N (40; 0 = none),
-//! `--flange-back MM` (1360), `--r0 MM` (625). Writes `target/contact/contact_geometry.csv`.
-//!
-//! `--manchester [--creep-law NAME]`: the benchmark case as [`flexiloco::contact::manchester`]
-//! defines it, with the law NAME (default: the default law) in
-//! `target/contact/manchester_a22.csv`, and every law against CONTACT's reference output in
-//! `target/contact/manchester_a22.md` (also printed). Every option is checked: an unknown
-//! option, a missing value or a bad number stops with the usage text and exit status 2.
+//! `cargo xtask contact`: rigid contact geometry of a wheel/rail pair, or the Manchester
+//! contact benchmark A-2.2 ([`Args`] describes it; the case as
+//! [`flexiloco::contact::manchester`] defines it).
 
 use std::path::PathBuf;
 
-use clap::{CommandFactory, Parser};
 use flexiloco::contact::conicity::pair_conicity;
 use flexiloco::contact::manchester::{a22, a22_setup, A22Point};
 use flexiloco::contact::{
     ContactPoint, CreepLaw, RailSource, WheelRail, WheelRailSetup, WheelSource,
 };
 
+use crate::options::finite;
+
 #[path = "../../tests/common/manchester_a22.rs"]
 mod reference;
-
-/// A finite number.
-fn finite(s: &str) -> Result<f64, String> {
-    match s.parse::<f64>() {
-        Ok(v) if v.is_finite() => Ok(v),
-        Ok(v) => Err(format!("{v} is not a finite number")),
-        Err(e) => Err(format!("{s:?} is not a number ({e})")),
-    }
-}
 
 /// A creep law's name, one of [`CreepLaw::NAMED`].
 fn law_name(s: &str) -> Result<String, String> {
@@ -43,34 +26,41 @@ fn law_name(s: &str) -> Result<String, String> {
     }
 }
 
-/// Rigid contact geometry of a wheel/rail pair, or the Manchester benchmark A-2.2 with forces.
-#[derive(Parser, Debug)]
-#[command(name = "cargo xtask contact")]
-struct Options {
+/// Rigid wheel–rail contact geometry table, Δr, conicity; or the Manchester benchmark.
+///
+/// The rigid contact geometry (GENSYS "KPF") of a wheel/rail pair for lateral shifts
+/// y = 0 … 10 mm: the flange-contact onset, Δr(3 mm) and the equivalent conicity, written
+/// to target/contact/contact_geometry.csv and .svg.
+///
+/// With --manchester: the Manchester contact benchmark A-2.2 with forces, with one creep law
+/// in target/contact/manchester_a22.csv, and every law against CONTACT's reference output in
+/// target/contact/manchester_a22.md (also printed).
+#[derive(clap::Args, Debug)]
+pub struct Args {
     /// Wheel profile file (.prw or CSV; flange back at -70 mm) instead of S1002.
     #[arg(long, value_name = "FILE", conflicts_with = "manchester")]
-    wheel: Option<PathBuf>,
+    pub wheel: Option<PathBuf>,
     /// Rail profile file (.prr or CSV, upright) instead of 60E1.
     #[arg(long, value_name = "FILE", conflicts_with = "manchester")]
-    rail: Option<PathBuf>,
+    pub rail: Option<PathBuf>,
     /// Track gauge [mm], 14 mm below the top of rail.
     #[arg(long, value_name = "MM", default_value = "1435", value_parser = finite, conflicts_with = "manchester")]
-    gauge: f64,
+    pub gauge: f64,
     /// Rail inclination 1:N as N (0: upright).
     #[arg(long, value_name = "N", default_value = "40", value_parser = finite, conflicts_with = "manchester")]
-    inclination: f64,
+    pub inclination: f64,
     /// Flange-back distance [mm].
     #[arg(long = "flange-back", value_name = "MM", default_value = "1360", value_parser = finite, conflicts_with = "manchester")]
-    flange_back: f64,
+    pub flange_back: f64,
     /// Nominal wheel radius r0 [mm].
     #[arg(long, value_name = "MM", default_value = "625", value_parser = finite, conflicts_with = "manchester")]
-    r0: f64,
+    pub r0: f64,
     /// The Manchester contact benchmark A-2.2 with forces, against CONTACT.
     #[arg(long)]
-    manchester: bool,
+    pub manchester: bool,
     /// Creep law of manchester_a22.csv (default: the default law).
     #[arg(long = "creep-law", value_name = "NAME", value_parser = law_name, requires = "manchester")]
-    creep_law: Option<String>,
+    pub creep_law: Option<String>,
 }
 
 /// The columns of `contact_geometry.csv` (a contract: do not change).
@@ -80,7 +70,7 @@ const HEADER: &str = "y_mm, right_n, right_w1_mm, right_r1_mm, right_delta1_rad,
 const A22_HEADER: &str = "y_mm, side, w_mm, r_mm, delta_rad, fn_N, fx_N, fs_N";
 
 /// Options → setup (lengths in mm, inclination as 1:N).
-fn setup(o: &Options) -> WheelRailSetup {
+fn setup(o: &Args) -> WheelRailSetup {
     let mut setup = WheelRailSetup::default();
     if let Some(w) = &o.wheel {
         setup.wheel = WheelSource::File(w.clone());
@@ -97,23 +87,6 @@ fn setup(o: &Options) -> WheelRailSetup {
     setup.flange_back_distance = o.flange_back * 1e-3;
     setup.wheel_radius = o.r0 * 1e-3;
     setup
-}
-
-/// Parses the options; a usage error ends the process with clap's message, the usage text and
-/// exit status 2 (`--help` prints the help and exits 0).
-fn options(args: &[String]) -> Options {
-    let all = std::iter::once("cargo xtask contact".to_string()).chain(args.iter().cloned());
-    Options::try_parse_from(all).unwrap_or_else(|e| {
-        if !e.use_stderr() {
-            e.exit();
-        }
-        let text = e.render().to_string();
-        eprint!("{text}");
-        if !text.contains("Usage:") {
-            eprintln!("\n{}", Options::command().render_usage());
-        }
-        std::process::exit(2)
-    })
 }
 
 /// The rigid geometry over y = 0 … 10 mm.
@@ -181,8 +154,7 @@ fn geometry(wr: &WheelRail) -> Result<Geometry, String> {
 /// A zone's closest point counts as a rigid contact point when its gap is below this [m].
 const RIGID_TOUCH: f64 = 1e-8;
 
-pub fn run(args: &[String]) -> Result<(), String> {
-    let o = options(args);
+pub fn run(o: Args) -> Result<(), String> {
     if o.manchester {
         return manchester(o.creep_law.as_deref());
     }
@@ -500,9 +472,7 @@ mod tests {
             assert_eq!(f[1].parse::<usize>().unwrap(), filled);
         }
         assert!(g.onset.is_some_and(|y| (6e-3..=6.5e-3 + 1e-9).contains(&y)));
-        let parse = |a: &[&str]| {
-            Options::try_parse_from(std::iter::once("contact").chain(a.iter().copied()))
-        };
+        let parse = |a: &[&str]| crate::tests::parse("contact", a);
         for bad in [
             &["--gauge", "x"][..],
             &["--gauge"],
@@ -515,7 +485,10 @@ mod tests {
             let e = parse(bad).unwrap_err();
             assert_eq!(e.exit_code(), 2, "{bad:?}: {e}");
         }
-        let o = parse(&["--gauge", "1440", "--inclination", "0"]).unwrap();
+        let Ok(crate::Command::Contact(o)) = parse(&["--gauge", "1440", "--inclination", "0"])
+        else {
+            panic!("contact options")
+        };
         let s = setup(&o);
         assert!((s.track_gauge - 1.44).abs() < 1e-12 && s.rail_inclination == 0.0);
         // Every law of the FMU's contact.creepLaw enumeration has a name here, and back.

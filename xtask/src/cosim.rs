@@ -1,41 +1,43 @@
-//! `cargo xtask cosim [--master fmpy] [--step H]`: builds the release FMUs and the SSP
-//! archive (`cargo xtask ssp`), runs FlexiLocoOnTrack in libcosim (or the fmpy master) —
-//! 1 km of straight track with high-level irregularities at 120 km/h, then the 300 m curve at
-//! full tractive effort and coasting (`python/flexiloco/cosim.py`) — and draws the report's
-//! figures into `target/cosim/`.
-//!
-//! `cargo xtask cosim --bench`: real-time factor of the coupled system in libcosim on one
-//! core at 10 ms and 1 ms communication steps, beside libcosim's own cost per step on the
-//! trivial LinearOscillator FMU (`xtask/python/cosim_bench.py`).
+//! `cargo xtask cosim`: FlexiLocoOnTrack in libcosim ([`Args`] describes it).
 
 mod plots;
 
 use std::process::Command;
 
+use crate::options::{forward, positive};
 use crate::{env, fmu, ssp, Result};
 
-pub fn cosim(args: &[String]) -> Result<()> {
+/// FlexiLocoOnTrack in libcosim: straight and curve runs, report (--bench: speed).
+///
+/// Builds the release FMUs and the SSP archive (cargo xtask ssp), runs FlexiLocoOnTrack in
+/// libcosim (or the fmpy master) — 1 km of straight track with high-level irregularities at
+/// 120 km/h, then the 300 m curve at full tractive effort and coasting
+/// (python/flexiloco/cosim.py) — and draws the report's figures into target/cosim/.
+///
+/// With --bench: the real-time factor of the coupled system in libcosim on one core at 10 ms
+/// and 1 ms communication steps, beside libcosim's own cost per step on the trivial
+/// LinearOscillator FMU (xtask/python/cosim_bench.py).
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    /// The co-simulation master (flexiloco.cosim's default: libcosim).
+    #[arg(long, value_name = "MASTER", value_parser = ["libcosim", "fmpy"])]
+    pub master: Option<String>,
+    /// Communication step [s] (flexiloco.cosim's default: 0.005).
+    #[arg(long, value_name = "H", value_parser = positive, allow_negative_numbers = true)]
+    pub step: Option<f64>,
+    /// The real-time factor instead of the runs.
+    #[arg(long, conflicts_with_all = ["master", "step"])]
+    pub bench: bool,
+}
+
+pub fn run(a: Args) -> Result<()> {
     let mut forwarded = Vec::new();
-    let mut bench = false;
-    let mut it = args.iter();
-    while let Some(a) = it.next() {
-        match a.as_str() {
-            "--bench" => bench = true,
-            "--master" | "--step" => {
-                let value = it.next().ok_or(format!("{a} needs a value"))?;
-                forwarded.extend([a.clone(), value.clone()]);
-            }
-            _ => {
-                return Err(format!(
-                    "unknown option {a:?} (known: --master libcosim|fmpy, --step H, --bench)"
-                ))
-            }
-        }
-    }
+    forward(&mut forwarded, "--master", a.master);
+    forward(&mut forwarded, "--step", a.step);
     let py = env::python_venv()?;
-    let fmus = fmu::fmu(&[])?;
+    let fmus = fmu::build(false)?;
     let archive = ssp::write(&fmus, false)?;
-    if bench {
+    if a.bench {
         let script = env::root().join("xtask/python/cosim_bench.py");
         return env::run(
             Command::new(py)

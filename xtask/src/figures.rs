@@ -1,5 +1,5 @@
-//! `cargo xtask figures`: the lateral characteristic of the default spring/pad assembly at
-//! F_z = 73 kN over direction and deformation (like the paper's Fig. 3), as SVG.
+//! `cargo xtask figures`: the characteristic of the spring/pad assembly ([`Args`] describes
+//! it).
 
 use flexiloco::suspension::{
     BogieSecondary, Characteristic, CharacteristicSource, SecondaryParams,
@@ -11,8 +11,14 @@ use crate::{env, Result};
 /// Vertical load of the figure [N] (the static load per spring).
 const FZ: f64 = 73e3;
 
-/// Writes `target/figures/characteristic_73kN.svg`.
-pub fn figures(_args: &[String]) -> Result<()> {
+/// The characteristic of the spring/pad assembly at 73 kN as SVG.
+///
+/// The lateral characteristic of the default spring/pad assembly at F_z = 73 kN over
+/// direction and deformation (like the paper's Fig. 3): target/figures/characteristic_73kN.svg.
+#[derive(clap::Args, Debug)]
+pub struct Args {}
+
+pub fn run(_: Args) -> Result<()> {
     let s = BogieSecondary::new(&SecondaryParams::default(), CharacteristicSource::Physics)
         .map_err(|e| e.to_string())?;
     let c = s.characteristic();

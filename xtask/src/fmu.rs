@@ -1,8 +1,6 @@
-//! `cargo xtask fmu [--dev]`: builds the library for linux64 and, where mingw-w64 is
-//! installed (or can be), for win64, and packages every model it serves as
-//! `target/fmu/<modelIdentifier>.fmu` (`target/fmu-dev/` with `--dev`, the dev profile the
-//! tests use), then validates each with fmpy and fails on any problem.
-//! One binary per platform serves every model: fmi2Instantiate picks the model by GUID.
+//! `cargo xtask fmu`: builds and packages the FMUs ([`Args`] describes it); the packaging
+//! the other commands use. One binary per platform serves every model: fmi2Instantiate picks
+//! the model by GUID.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -16,12 +14,25 @@ use zip::write::SimpleFileOptions;
 use crate::equations;
 use crate::{env, Result};
 
-/// Builds and packages the FMUs; returns the folder holding them.
-pub fn fmu(args: &[String]) -> Result<PathBuf> {
-    let dev = args.iter().any(|a| a == "--dev");
-    if let Some(a) = args.iter().find(|a| *a != "--dev") {
-        return Err(format!("unknown option {a:?} (known: --dev)"));
-    }
+/// Builds and packages the FMUs into target/fmu.
+///
+/// Builds the library for linux64 and, where mingw-w64 is installed (or can be), for win64,
+/// and packages every model it serves as target/fmu/<modelIdentifier>.fmu, then validates
+/// each with fmpy and fails on any problem.
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    /// The dev profile the tests use, into target/fmu-dev/.
+    #[arg(long)]
+    pub dev: bool,
+}
+
+pub fn run(a: Args) -> Result<()> {
+    build(a.dev).map(drop)
+}
+
+/// Builds and packages the FMUs (release, or the dev profile when `dev`); returns the folder
+/// holding them.
+pub fn build(dev: bool) -> Result<PathBuf> {
     env::python_venv()?;
     let (profile, folder) = if dev {
         ("dev", "debug")
@@ -82,12 +93,9 @@ pub fn package_all(folder: &str, win64: Option<&Path>) -> Result<PathBuf> {
 
 /// Builds the release FMUs and runs `xtask/python/<script>` with the venv's python on the
 /// FMUs of `models`.
-pub fn run_script(args: &[String], script: &str, models: &[&str]) -> Result<()> {
-    if let Some(a) = args.first() {
-        return Err(format!("unknown option {a:?}"));
-    }
+pub fn run_script(script: &str, models: &[&str]) -> Result<()> {
     let py = env::python_venv()?;
-    let dir = fmu(&[])?;
+    let dir = build(false)?;
     let fmus = models.iter().map(|m| dir.join(format!("{m}.fmu")));
     let script = env::root().join("xtask/python").join(script);
     env::run(Command::new(py).arg(script).args(fmus))

@@ -1,17 +1,6 @@
-//! Project tasks: `cargo xtask <command>`.
-//!
-//! * `test`  — set up the Python venv and run every test (Rust and Python).
-//! * `study` — the main job.
-//! * `fmu`   — build and package the FMUs into target/fmu (`--dev`: target/fmu-dev).
-//! * `bench` — fmpy's set-inputs + doStep + get-outputs round trip per FMU.
-//! * `sweep-bench` — cases per minute of the Dask case sweep on 1 and 2 workers.
-//! * `contact` — rigid wheel–rail contact geometry table, Δr, conicity.
-//! * `figures` — the characteristic of the spring/pad assembly at 73 kN as SVG.
-//! * `ssp`   — the SSP 1.0 system FlexiLocoOnTrack (track, locomotive, traction drive).
-//! * `cosim` — FlexiLocoOnTrack in libcosim: straight and curve runs, report (`--bench`: speed).
-//! * `stability` — critical speed on straight track with and without pads.
-//! * `modes` — linear modal analysis over speed with and without pads.
-//! * `holding` — what holding FlexiLoco's rail inputs costs against input derivatives.
+//! Project tasks: `cargo xtask <command> [options]`. `cargo xtask --help` lists the commands
+//! and `cargo xtask <command> --help` describes one: clap makes the help from the doc
+//! comments of the command's `Args`, beside its code in the command's module.
 
 mod bench;
 mod contact;
@@ -20,67 +9,108 @@ mod env;
 mod equations;
 mod figures;
 mod fmu;
+mod holding;
 mod modes;
+mod options;
 mod ssp;
 mod stability;
 mod study;
 mod sweep;
+#[cfg(test)]
+mod tests;
 
 use std::process::ExitCode;
 
+use clap::error::ErrorKind;
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
+
 type Result<T> = std::result::Result<T, String>;
 
-fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let (cmd, rest) = match args.split_first() {
-        Some((c, r)) => (c.as_str(), r),
-        None => ("help", &[][..]),
-    };
-    let result = match cmd {
-        "test" => test(rest),
-        "study" => study::study(rest),
-        "figures" => figures::figures(rest),
-        "contact" => contact::run(rest),
-        "fmu" => fmu::fmu(rest).map(drop),
-        "bench" => bench::bench(rest),
-        "sweep-bench" => sweep::bench(rest),
-        "stability" => stability::stability(rest),
-        "modes" => modes::modes(rest),
-        "ssp" => ssp::ssp(rest),
-        "cosim" => cosim::cosim(rest),
-        "holding" => fmu::run_script(rest, "holding_cost.py", &["FlexiLoco"]),
-        _ => {
-            eprintln!(
-                "usage: cargo xtask <test|study|stability|modes|sweep-bench|figures|contact|fmu|bench|ssp|cosim|holding> [options]"
-            );
-            return if cmd == "help" {
-                ExitCode::SUCCESS
-            } else {
-                ExitCode::FAILURE
-            };
+/// The project tasks of flexiloco.
+///
+/// A usage error (unknown command or option, missing or bad value) exits with status 2, a
+/// failed task with status 1.
+#[derive(Parser, Debug)]
+#[command(name = "cargo xtask", bin_name = "cargo xtask")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+// The commands, in the order of `cargo xtask --help` (a doc comment here would become its text).
+#[derive(Subcommand, Debug)]
+enum Command {
+    Test(TestArgs),
+    Study(study::Args),
+    Fmu(fmu::Args),
+    Bench(bench::Args),
+    SweepBench(sweep::Args),
+    Contact(contact::Args),
+    Figures(figures::Args),
+    Ssp(ssp::Args),
+    Cosim(cosim::Args),
+    Stability(stability::Args),
+    Modes(modes::Args),
+    Holding(holding::Args),
+}
+
+impl Command {
+    fn run(self) -> Result<()> {
+        match self {
+            Command::Test(a) => test(a),
+            Command::Study(a) => study::run(a),
+            Command::Fmu(a) => fmu::run(a),
+            Command::Bench(a) => bench::run(a),
+            Command::SweepBench(a) => sweep::run(a),
+            Command::Contact(a) => contact::run(a),
+            Command::Figures(a) => figures::run(a),
+            Command::Ssp(a) => ssp::run(a),
+            Command::Cosim(a) => cosim::run(a),
+            Command::Stability(a) => stability::run(a),
+            Command::Modes(a) => modes::run(a),
+            Command::Holding(a) => holding::run(a),
         }
-    };
-    match result {
+    }
+}
+
+fn main() -> ExitCode {
+    let matches = Cli::command().get_matches();
+    let name = matches.subcommand_name().unwrap_or_default().to_string();
+    let cli = Cli::from_arg_matches(&matches).unwrap_or_else(|e| e.exit());
+    match cli.command.run() {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("xtask {cmd}: error: {e}");
+            eprintln!("xtask {name}: error: {e}");
             ExitCode::FAILURE
         }
     }
 }
 
+/// Ends the process with a usage error of the command `name` found after parsing (a value
+/// that only the task itself can check): clap's message and usage, exit status 2.
+pub fn refuse(name: &str, message: impl std::fmt::Display) -> ! {
+    let mut cli = Cli::command();
+    cli.build();
+    let command = cli
+        .find_subcommand_mut(name)
+        .expect("refuse names a command of Cli");
+    command.error(ErrorKind::ValueValidation, message).exit()
+}
+
 /// Every test: Rust (unit, integration, doc) and, where present, Python (pytest + fmpy).
+///
 /// With mingw-w64 and wine (installed here when missing and running as root) the FMUs carry
-/// win64 binaries and the wine test must run; `FLEXILOCO_WINE=required` tells it so.
+/// win64 binaries and the wine test must run.
+#[derive(clap::Args, Debug)]
+struct TestArgs {}
+
+/// `cargo xtask test`; `FLEXILOCO_WINE=required` tells the wine test that it must run.
 ///
 /// The benchmarks are type-checked, not built (`cargo check --benches`: building them in
 /// the test profile cost about 1.5 min of the command's time). The win64 tool chain installs
 /// while the Linux build runs, and pytest runs beside the Rust tests; its report follows
 /// theirs.
-fn test(args: &[String]) -> Result<()> {
-    if let Some(a) = args.first() {
-        return Err(format!("unknown option {a:?}"));
-    }
+fn test(_: TestArgs) -> Result<()> {
     let toolchain = std::thread::spawn(|| env::win64_toolchain(true));
     let py = env::python_venv()?;
     // Build once with the test set of features, package that library, then test it.

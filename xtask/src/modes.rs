@@ -1,17 +1,5 @@
-//! `cargo xtask modes [--speeds A:B:STEP | --speeds V1,V2,…] [--amplitude MM]
-//! [--set NAME=VALUE]… [--out DIR]`: linear modal analysis of the locomotive on straight
-//! track over speed, with and without pads ([`flexiloco::vehicle::modes`]), in this process
-//! (no FMU).
-//!
-//! Speeds in km/h (default 20:350:10), the amplitude of the wheelsets' harmonic
-//! linearisation in mm (default 3), `--set` a vehicle parameter (`VehicleParams` names,
-//! e.g. `yawDamper.damping=2e5`), `pad.gamma`, `pad.gamma3` or `friction`, for both
-//! variants. Writes into DIR (default `target/study`): `modes.csv`
-//! (`variant, v_kmh, freq_hz, damping_ratio, label`: the ten least-damped oscillatory
-//! modes above 0.3 Hz per speed and variant), `modes_summary.csv`
-//! (`variant, critical_kmh, freq_hz, label`), `modes.md` (tables, method, sensitivity,
-//! interpretation), `modes_damping_{pads,nopads}.svg` and `modes_root_locus_{pads,nopads}.svg`.
-//! A wrong option or value prints the usage and exits with status 2.
+//! `cargo xtask modes`: linear modal analysis over speed ([`Args`] describes it;
+//! [`flexiloco::vehicle::modes`] does it).
 
 mod plots;
 mod report;
@@ -23,15 +11,8 @@ use std::path::{Path, PathBuf};
 use flexiloco::vehicle::modes::{critical, track, Branch, ModalAnalysis, Spectrum};
 use flexiloco::vehicle::VehicleConfig;
 
-use crate::{env, Result};
-
-const USAGE: &str = "usage: cargo xtask modes [--speeds A:B:STEP | --speeds V1,V2,...] \
-[--amplitude MM] [--set NAME=VALUE]... [--out DIR]
-  --speeds     speeds in km/h, a range A:B:STEP or a list (default 20:350:10)
-  --amplitude  amplitude of the wheelsets' harmonic lateral linearisation in mm (default 3)
-  --set        a vehicle parameter (e.g. yawDamper.damping=2e5), pad.gamma, pad.gamma3 or
-               friction, for both variants (repeatable)
-  --out        output folder (default target/study)";
+use crate::options::{assignment, finite, positive};
+use crate::{env, refuse, Result};
 
 /// Lowest frequency of the modes in the tables \[Hz\].
 pub const MIN_HZ: f64 = 0.3;
@@ -40,83 +21,68 @@ const PER_SPEED: usize = 10;
 /// The two variants: name in the files, pads on.
 pub const VARIANTS: [(&str, bool); 2] = [("pads", true), ("nopads", false)];
 
-/// The command line, checked.
+/// Linear modal analysis over speed with and without pads.
+///
+/// The locomotive on straight track, linearised over speed, with and without pads, in this
+/// process (no FMU). Writes into the output folder: modes.csv (variant, v_kmh, freq_hz,
+/// damping_ratio, label: the ten least-damped oscillatory modes above 0.3 Hz per speed and
+/// variant), modes_summary.csv (variant, critical_kmh, freq_hz, label), modes.md (tables,
+/// method, sensitivity, interpretation), modes_damping_{pads,nopads}.svg and
+/// modes_root_locus_{pads,nopads}.svg.
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    /// Speeds [km/h]: a range A:B:STEP or a list V1,V2,…
+    #[arg(long, value_name = "A:B:STEP|V1,V2,…", default_value = "20:350:10", value_parser = speeds)]
+    pub speeds: Speeds,
+    /// Amplitude of the wheelsets' harmonic lateral linearisation [mm].
+    #[arg(long, value_name = "MM", default_value = "3", value_parser = positive, allow_negative_numbers = true)]
+    pub amplitude: f64,
+    /// A vehicle parameter (VehicleParams names, e.g. yawDamper.damping=2e5), pad.gamma,
+    /// pad.gamma3 or friction, for both variants (repeatable).
+    #[arg(long = "set", value_name = "NAME=VALUE", value_parser = set)]
+    pub sets: Vec<(String, f64)>,
+    /// Output folder [default: target/study].
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+}
+
+/// The speeds of `--speeds` [km/h], ascending.
 #[derive(Debug, Clone, PartialEq)]
-struct Options {
-    speeds_kmh: Vec<f64>,
-    amplitude: f64,
-    sets: Vec<(String, f64)>,
-    out: Option<PathBuf>,
-}
+pub struct Speeds(pub Vec<f64>);
 
-fn number(option: &str, text: &str) -> std::result::Result<f64, String> {
-    text.trim()
-        .parse::<f64>()
-        .ok()
-        .filter(|x| x.is_finite())
-        .ok_or(format!("{option}: {text:?} is not a number"))
-}
-
-fn speeds(text: &str) -> std::result::Result<Vec<f64>, String> {
+fn speeds(text: &str) -> std::result::Result<Speeds, String> {
+    let number = |s: &str| finite(s.trim());
     let parts: Vec<&str> = text.split(':').collect();
     let list = if parts.len() == 3 {
-        let [a, b, step] = [0, 1, 2].map(|k| number("--speeds", parts[k]));
+        let [a, b, step] = [0, 1, 2].map(|k| number(parts[k]));
         let (a, b, step) = (a?, b?, step?);
         if !(step > 0.0 && b >= a) {
-            return Err(format!("--speeds {text}: need A <= B and STEP > 0"));
+            return Err("need A <= B and STEP > 0".to_string());
         }
         let n = ((b - a) / step + 1e-9).floor() as usize;
         (0..=n).map(|k| a + k as f64 * step).collect()
     } else if parts.len() == 1 {
         let mut l = text
             .split(',')
-            .map(|s| number("--speeds", s))
+            .map(number)
             .collect::<std::result::Result<Vec<f64>, String>>()?;
         l.sort_by(f64::total_cmp);
         l.dedup();
         l
     } else {
-        return Err(format!(
-            "--speeds {text}: expected A:B:STEP or a list V1,V2,..."
-        ));
+        return Err("expected A:B:STEP or a list V1,V2,...".to_string());
     };
     if list.iter().any(|v| *v * (1.0 / 3.6) < 0.5) {
-        return Err(format!("--speeds {text}: every speed must be >= 1.8 km/h"));
+        return Err("every speed must be >= 1.8 km/h".to_string());
     }
-    Ok(list)
+    Ok(Speeds(list))
 }
 
-fn parse(args: &[String]) -> std::result::Result<Options, String> {
-    let mut o = Options {
-        speeds_kmh: speeds("20:350:10")?,
-        amplitude: 3e-3,
-        sets: Vec::new(),
-        out: None,
-    };
-    let mut it = args.iter();
-    while let Some(a) = it.next() {
-        let mut value = || it.next().ok_or(format!("{a} needs a value"));
-        match a.as_str() {
-            "--speeds" => o.speeds_kmh = speeds(value()?)?,
-            "--amplitude" => {
-                let mm = number(a, value()?)?;
-                if mm <= 0.0 {
-                    return Err(format!("--amplitude {mm}: must be > 0 mm"));
-                }
-                o.amplitude = mm * 1e-3;
-            }
-            "--set" => {
-                let item = value()?;
-                let (name, v) = item
-                    .split_once('=')
-                    .ok_or(format!("--set {item:?}: expected NAME=VALUE"))?;
-                o.sets.push((name.to_string(), number("--set", v)?));
-            }
-            "--out" => o.out = Some(PathBuf::from(value()?)),
-            other => return Err(format!("unknown option {other:?}")),
-        }
-    }
-    Ok(o)
+/// One `--set`, checked on the default configuration.
+fn set(text: &str) -> std::result::Result<(String, f64), String> {
+    let (name, value) = assignment(text)?;
+    apply(&mut VehicleConfig::default(), &name, value)?;
+    Ok((name, value))
 }
 
 /// Applies one `--set` to a configuration; the error names the parameter.
@@ -126,12 +92,7 @@ pub fn apply(cfg: &mut VehicleConfig, name: &str, value: f64) -> std::result::Re
         "pad.gamma" => pad.gamma = value,
         "pad.gamma3" => pad.gamma3 = value,
         "friction" => cfg.contact.friction = value,
-        _ => {
-            return cfg
-                .params
-                .set(name, value)
-                .map_err(|e| format!("--set: {e}"))
-        }
+        _ => return cfg.params.set(name, value).map_err(|e| e.to_string()),
     }
     Ok(())
 }
@@ -196,33 +157,24 @@ fn sweep(variant: &'static str, an: &ModalAnalysis, speeds_kmh: &[f64]) -> Resul
     })
 }
 
-pub fn modes(args: &[String]) -> Result<()> {
-    let o = match parse(args) {
-        Ok(o) => o,
-        Err(e) => {
-            eprintln!("xtask modes: {e}\n{USAGE}");
-            std::process::exit(2);
-        }
-    };
+pub fn run(o: Args) -> Result<()> {
+    let amplitude = o.amplitude * 1e-3;
     let mut analyses = Vec::new();
     for (name, pads) in VARIANTS {
         // A refused value (a parameter's rule, an amplitude beyond the flange) is bad input.
         let built = variant(pads, &o.sets).and_then(|cfg| {
-            ModalAnalysis::new(&cfg, o.amplitude).map_err(|e| format!("{name}: {e}"))
+            ModalAnalysis::new(&cfg, amplitude).map_err(|e| format!("{name}: {e}"))
         });
         match built {
             Ok(an) => analyses.push((name, an)),
-            Err(e) => {
-                eprintln!("xtask modes: {e}\n{USAGE}");
-                std::process::exit(2);
-            }
+            Err(e) => refuse("modes", e),
         }
     }
     let t0 = std::time::Instant::now();
     let sweeps: Vec<Sweep> = std::thread::scope(|s| {
         let jobs: Vec<_> = analyses
             .iter()
-            .map(|(name, an)| s.spawn(|| sweep(name, an, &o.speeds_kmh)))
+            .map(|(name, an)| s.spawn(|| sweep(name, an, &o.speeds.0)))
             .collect();
         jobs.into_iter()
             .map(|j| j.join().expect("the sweep does not panic"))
@@ -248,10 +200,10 @@ pub fn modes(args: &[String]) -> Result<()> {
             ))
         );
     }
-    let sens = sensitivity::run(&o.sets, o.amplitude)?;
+    let sens = sensitivity::run(&o.sets, amplitude)?;
     let md = report::markdown(&report::Inputs {
         sweeps: &sweeps,
-        amplitude: o.amplitude,
+        amplitude,
         conicity,
         sets: &o.sets,
         sensitivity: &sens,
@@ -314,21 +266,23 @@ fn summary_csv(sweeps: &[Sweep]) -> String {
 mod tests {
     use super::*;
 
-    fn args(s: &str) -> Vec<String> {
-        s.split_whitespace().map(String::from).collect()
+    fn parse(s: &str) -> std::result::Result<Args, clap::Error> {
+        let args: Vec<&str> = s.split_whitespace().collect();
+        crate::tests::parse("modes", &args).map(|c| match c {
+            crate::Command::Modes(a) => a,
+            other => panic!("{other:?}"),
+        })
     }
 
     #[test]
     fn options_ranges_lists_and_refusals() {
-        let o = parse(&[]).unwrap();
-        assert_eq!(o.speeds_kmh.len(), 34);
-        assert_eq!((o.speeds_kmh[0], o.speeds_kmh[33]), (20.0, 350.0));
-        let o = parse(&args(
-            "--speeds 200,100,150 --amplitude 2 --set yawDamper.damping=2e5",
-        ))
-        .unwrap();
-        assert_eq!(o.speeds_kmh, vec![100.0, 150.0, 200.0]);
-        assert_eq!(o.amplitude, 2e-3);
+        let o = parse("").unwrap();
+        assert_eq!(o.speeds.0.len(), 34);
+        assert_eq!((o.speeds.0[0], o.speeds.0[33]), (20.0, 350.0));
+        assert_eq!((o.amplitude, o.out), (3.0, None));
+        let o = parse("--speeds 200,100,150 --amplitude 2 --set yawDamper.damping=2e5").unwrap();
+        assert_eq!(o.speeds.0, vec![100.0, 150.0, 200.0]);
+        assert_eq!(o.amplitude, 2.0);
         assert_eq!(o.sets, vec![("yawDamper.damping".to_string(), 2e5)]);
         for bad in [
             "--speed 100",
@@ -338,13 +292,14 @@ mod tests {
             "--amplitude",
             "--set a",
             "--set a=b",
+            "--set nonsense=1",
+            "--set yawDamper.damping=-1",
             "--speeds 1",
         ] {
-            assert!(parse(&args(bad)).is_err(), "{bad}");
+            let e = parse(bad).unwrap_err();
+            assert_eq!(e.exit_code(), 2, "{bad}: {e}");
         }
         let mut cfg = VehicleConfig::default();
-        assert!(apply(&mut cfg, "nonsense", 1.0).is_err());
-        assert!(apply(&mut cfg, "yawDamper.damping", -1.0).is_err());
         apply(&mut cfg, "pad.gamma", 1e4).unwrap();
         assert_eq!(cfg.secondary.pad.gamma, 1e4);
     }

@@ -1,6 +1,4 @@
-//! `cargo xtask ssp [--dev]`: builds the FMUs (release; `--dev`: the dev profile) and writes
-//! the SSP 1.0 archive `target/ssp/FlexiLocoOnTrack.ssp` (`target/ssp-dev/` with `--dev`):
-//! `SystemStructure.ssd` and the three FMUs under `resources/`.
+//! `cargo xtask ssp`: the SSP 1.0 system FlexiLocoOnTrack ([`Args`] describes it).
 
 mod ssd;
 mod system;
@@ -14,10 +12,20 @@ use zip::write::SimpleFileOptions;
 
 use crate::{env, fmu, Result};
 
-pub fn ssp(args: &[String]) -> Result<()> {
-    let dev = args.iter().any(|a| a == "--dev");
-    let fmus = fmu::fmu(args)?;
-    let path = write(&fmus, dev)?;
+/// The SSP 1.0 system FlexiLocoOnTrack (track, locomotive, traction drive).
+///
+/// Builds the FMUs and writes the SSP 1.0 archive target/ssp/FlexiLocoOnTrack.ssp:
+/// SystemStructure.ssd and the three FMUs under resources/.
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    /// The FMUs of the dev profile, the archive in target/ssp-dev/.
+    #[arg(long)]
+    pub dev: bool,
+}
+
+pub fn run(a: Args) -> Result<()> {
+    let fmus = fmu::build(a.dev)?;
+    let path = write(&fmus, a.dev)?;
     println!("wrote {}", path.display());
     Ok(())
 }

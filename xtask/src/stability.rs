@@ -1,59 +1,92 @@
-//! `cargo xtask stability [--jobs N] [--start KMH] [--top KMH] [--step KMH] [--bottom KMH]
-//! [--threshold MM] [--set NAME=VALUE]…`: the non-linear critical speed on straight track with and without pads
-//! (paper §4, §5), through the FlexiLoco FMU.
-//!
-//! Builds the FMUs (release), computes the equivalent conicity of the default contact
-//! (EN 15302 at 3 mm, [`flexiloco::contact::conicity::pair_conicity`]) and runs
-//! `python/flexiloco/stability/`, both variants in parallel processes: a lateral rail
-//! pulse through `rail[i,j].dy` starts hunting at 300 km/h (raised in 25 km/h steps up to
-//! 350 km/h if it does not persist), then the speed is lowered in 10 km/h steps from the
-//! previous state (2 s ramp, 3 s settling, a window of max(4 s, 150 m)); a step has a
-//! limit cycle when the leading wheelset's amplitude is ≥ 0.1 mm and not decaying within the
-//! window; the critical speed is the lowest speed of the uninterrupted run of such steps.
-//! Below it new pulses every 20 km/h test whether another limit cycle can be started, and a
-//! sensitivity run repeats the descent without yaw dampers. The module docs of
-//! `flexiloco.stability` give every detail and EN 14363's ΣY sliding r.m.s.
-//!
-//! Writes `target/study/stability.csv` (`variant, v_kmh, amplitude_mm, sumY_rms_kN`),
-//! `stability.md` (critical speeds, conicity, method, comparison with the paper) and
-//! `stability.svg` (limit-cycle amplitude over speed, both variants).
+//! `cargo xtask stability`: the non-linear critical speed on straight track ([`Args`]
+//! describes it).
 
 use std::path::{Path, PathBuf};
 
+use crate::options::{assignment, forward, positive};
 use crate::study::plots::{line_chart, Curve};
 use crate::study::{run_python, table::Table};
 use crate::Result;
 use flexiloco::contact::conicity::pair_conicity;
 use flexiloco::contact::WheelRailSetup;
 
-const OPTIONS: [&str; 7] = [
-    "--jobs",
-    "--set",
-    "--start",
-    "--top",
-    "--step",
-    "--bottom",
-    "--threshold",
-];
+/// The critical speed on straight track with and without pads, through the FlexiLoco FMU.
+///
+/// The non-linear critical speed (paper §4, §5). Builds the FMUs (release), computes the
+/// equivalent conicity of the default contact (EN 15302 at 3 mm and 1 mm) and runs
+/// python/flexiloco/stability/, both variants in parallel processes: a lateral rail pulse
+/// through rail[i,j].dy starts hunting at the first speed (raised in 25 km/h steps up to the
+/// highest scan speed if it does not persist), then the speed is lowered step by step from
+/// the previous state (2 s ramp, 3 s settling, a window of max(4 s, 150 m)); a step has a
+/// limit cycle when the leading wheelset's amplitude is at least the threshold and not
+/// decaying within the window; the critical speed is the lowest speed of the uninterrupted
+/// run of such steps. Below it new pulses every 20 km/h test whether another limit cycle can
+/// be started, and a sensitivity run repeats the descent without yaw dampers. The module
+/// docs of flexiloco.stability give every detail and EN 14363's ΣY sliding r.m.s.
+///
+/// Writes target/study/stability.csv (variant, v_kmh, amplitude_mm, sumY_rms_kN),
+/// stability.md (critical speeds, conicity, method, comparison with the paper) and
+/// stability.svg (limit-cycle amplitude over speed, both variants).
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    /// Worker processes (flexiloco.stability's default, or 0: one per core).
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
+    pub jobs: Option<u32>,
+    /// First speed [km/h] (flexiloco.stability's default: 300).
+    #[arg(long, value_name = "KMH", value_parser = positive, allow_negative_numbers = true)]
+    pub start: Option<f64>,
+    /// Highest scan speed [km/h] (flexiloco.stability's default: 350).
+    #[arg(long, value_name = "KMH", value_parser = positive, allow_negative_numbers = true)]
+    pub top: Option<f64>,
+    /// Descent step [km/h] (flexiloco.stability's default: 10).
+    #[arg(long, value_name = "KMH", value_parser = positive, allow_negative_numbers = true)]
+    pub step: Option<f64>,
+    /// Lowest speed [km/h] (flexiloco.stability's default: 60).
+    #[arg(long, value_name = "KMH", value_parser = positive, allow_negative_numbers = true)]
+    pub bottom: Option<f64>,
+    /// Smallest limit-cycle amplitude [mm] (flexiloco.stability's default: 0.1).
+    #[arg(long, value_name = "MM", value_parser = positive, allow_negative_numbers = true)]
+    pub threshold: Option<f64>,
+    /// A Real parameter of the FMU for both variants, e.g. yawDamper.series=1000 (repeatable).
+    #[arg(long = "set", value_name = "NAME=VALUE", value_parser = assignment)]
+    pub sets: Vec<(String, f64)>,
+}
+
+impl Args {
+    /// The options of `python -m flexiloco.stability`.
+    pub fn forwarded(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        forward(&mut out, "--jobs", self.jobs);
+        forward(&mut out, "--start", self.start);
+        forward(&mut out, "--top", self.top);
+        forward(&mut out, "--step", self.step);
+        forward(&mut out, "--bottom", self.bottom);
+        forward(&mut out, "--threshold", self.threshold);
+        for (name, value) in &self.sets {
+            out.extend(["--set".to_string(), format!("{name}={value}")]);
+        }
+        out
+    }
+}
 
 /// Amplitudes at which EN 15302's equivalent conicity is quoted [m], with the option that
 /// hands each to the study: 3 mm (the usual value) and 1 mm (the small limit cycles).
 const CONICITY: [(f64, &str); 2] = [(3e-3, "--conicity"), (1e-3, "--conicity-1mm")];
 
-pub fn stability(args: &[String]) -> Result<()> {
+pub fn run(a: Args) -> Result<()> {
     let pair = WheelRailSetup::default()
         .build()
         .map_err(|e| format!("default wheel-rail pair: {e}"))?;
-    let mut extra = Vec::new();
+    let mut options = a.forwarded();
     for (amplitude, option) in CONICITY {
         let mm = amplitude * 1e3;
         let conicity = pair_conicity(&pair, amplitude).ok_or(format!(
             "the default wheel-rail pair has no equivalent conicity at {mm} mm"
         ))?;
         println!("equivalent conicity (EN 15302, {mm} mm) of the default contact: {conicity:.3}");
-        extra.extend([option.to_string(), format!("{conicity:.4}")]);
+        options.extend([option.to_string(), format!("{conicity:.4}")]);
     }
-    let out = run_python("flexiloco.stability", args, &OPTIONS, &extra)?;
+    let out = run_python("flexiloco.stability", &options)?;
     let svg = draw(&out)?;
     println!("wrote {}", svg.display());
     Ok(())

@@ -1,7 +1,5 @@
-//! `cargo xtask study [--cant M] [--jobs N]`: the main job. Builds and validates the FMUs
-//! (release), runs the twelve cases of the 300 m curve study through the FlexiLoco FMU with
-//! fmpy (`python/flexiloco/study/`, parallel over the cores), then draws the figures from
-//! `target/study/curve300.csv`.
+//! `cargo xtask study`: the 300 m curve study ([`Args`] describes it), and the runner of
+//! the Python studies.
 
 pub mod plots;
 pub mod table;
@@ -9,10 +7,29 @@ pub mod table;
 use std::path::PathBuf;
 use std::process::Command;
 
+use crate::options::{finite, forward};
 use crate::{env, fmu, Result};
 
-pub fn study(args: &[String]) -> Result<()> {
-    let out = run_python("flexiloco.study", args, &["--cant", "--jobs"], &[])?;
+/// The main job: the 300 m curve study through the FlexiLoco FMU.
+///
+/// Builds and validates the FMUs (release), runs the twelve cases of the 300 m curve study
+/// through the FlexiLoco FMU with fmpy (python/flexiloco/study/, parallel over the cores),
+/// then draws the figures from target/study/curve300.csv.
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    /// Cant D [m] (flexiloco.study's default: 0.150).
+    #[arg(long, value_name = "M", value_parser = finite, allow_negative_numbers = true)]
+    pub cant: Option<f64>,
+    /// Worker processes (flexiloco.study's default, or 0: one per core).
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
+    pub jobs: Option<u32>,
+}
+
+pub fn run(a: Args) -> Result<()> {
+    let mut options = Vec::new();
+    forward(&mut options, "--cant", a.cant);
+    forward(&mut options, "--jobs", a.jobs);
+    let out = run_python("flexiloco.study", &options)?;
     for path in plots::draw(&out)? {
         println!("wrote {}", path.display());
     }
@@ -20,26 +37,10 @@ pub fn study(args: &[String]) -> Result<()> {
 }
 
 /// Builds the FMUs (release) and runs the Python module `module` on FlexiLoco.fmu with
-/// `--out target/study`, the options of `args` (each one of `known`, with a value) and the
-/// arguments `extra`. Returns the output folder.
-pub fn run_python(
-    module: &str,
-    args: &[String],
-    known: &[&str],
-    extra: &[String],
-) -> Result<PathBuf> {
-    let mut forwarded = Vec::new();
-    let mut it = args.iter();
-    while let Some(a) = it.next() {
-        if !known.contains(&a.as_str()) {
-            let list = known.iter().map(|k| format!("{k} X")).collect::<Vec<_>>();
-            return Err(format!("unknown option {a:?} (known: {})", list.join(", ")));
-        }
-        let value = it.next().ok_or(format!("{a} needs a value"))?;
-        forwarded.extend([a.clone(), value.clone()]);
-    }
+/// `--out target/study` and the arguments `options`. Returns the output folder.
+pub fn run_python(module: &str, options: &[String]) -> Result<PathBuf> {
     let py = env::python_venv()?;
-    let dir = fmu::fmu(&[])?;
+    let dir = fmu::build(false)?;
     let out = env::root().join("target/study");
     env::run(
         Command::new(py)
@@ -47,8 +48,7 @@ pub fn run_python(
             .arg(dir.join("FlexiLoco.fmu"))
             .arg("--out")
             .arg(&out)
-            .args(&forwarded)
-            .args(extra),
+            .args(options),
     )?;
     Ok(out)
 }

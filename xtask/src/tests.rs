@@ -1,0 +1,176 @@
+//! The command line: every command parses its options, refuses bad ones as usage errors and
+//! has help.
+
+use clap::error::ErrorKind;
+use clap::{CommandFactory, Parser};
+
+use crate::{Cli, Command};
+
+/// `cargo xtask <command> <args>` parsed.
+pub fn parse(command: &str, args: &[&str]) -> Result<Command, clap::Error> {
+    let line = ["cargo xtask", command]
+        .into_iter()
+        .chain(args.iter().copied());
+    Cli::try_parse_from(line).map(|cli| cli.command)
+}
+
+fn kind(command: &str, args: &[&str]) -> ErrorKind {
+    parse(command, args).expect_err("a usage error").kind()
+}
+
+#[test]
+fn every_command_has_help_and_refuses_unknown_options() {
+    Cli::command().debug_assert();
+    let e = Cli::try_parse_from(["cargo xtask", "--help"]).unwrap_err();
+    assert_eq!((e.kind(), e.exit_code()), (ErrorKind::DisplayHelp, 0));
+    let e = Cli::try_parse_from(["cargo xtask"]).unwrap_err();
+    assert_eq!(e.exit_code(), 2);
+    assert_eq!(kind("nonsense", &[]), ErrorKind::InvalidSubcommand);
+    let names: Vec<String> = Cli::command()
+        .get_subcommands()
+        .map(|c| c.get_name().to_string())
+        .collect();
+    assert_eq!(names.len(), 12);
+    for name in &names {
+        let e = parse(name, &["--help"]).unwrap_err();
+        assert_eq!(
+            (e.kind(), e.exit_code()),
+            (ErrorKind::DisplayHelp, 0),
+            "{name}"
+        );
+        let e = parse(name, &["--nonsense"]).unwrap_err();
+        assert_eq!(
+            (e.kind(), e.exit_code()),
+            (ErrorKind::UnknownArgument, 2),
+            "{name}"
+        );
+    }
+}
+
+#[test]
+fn bad_and_missing_values_are_usage_errors() {
+    for (command, args, expected) in [
+        ("study", &["--cant", "x"][..], ErrorKind::ValueValidation),
+        ("study", &["--jobs", "2.5"], ErrorKind::ValueValidation),
+        ("study", &["--jobs"], ErrorKind::InvalidValue),
+        (
+            "sweep-bench",
+            &["--workers", "0"],
+            ErrorKind::ValueValidation,
+        ),
+        ("cosim", &["--master", "maestro"], ErrorKind::InvalidValue),
+        ("cosim", &["--step", "-1"], ErrorKind::ValueValidation),
+        ("stability", &["--jobs", "-1"], ErrorKind::ValueValidation),
+        ("cosim", &["--step", "0"], ErrorKind::ValueValidation),
+        (
+            "cosim",
+            &["--bench", "--step", "1e-3"],
+            ErrorKind::ArgumentConflict,
+        ),
+        ("stability", &["--top", "fast"], ErrorKind::ValueValidation),
+        (
+            "stability",
+            &["--set", "yawDamper.series"],
+            ErrorKind::ValueValidation,
+        ),
+        ("contact", &["--r0", "nan"], ErrorKind::ValueValidation),
+        ("modes", &["--amplitude", "-1"], ErrorKind::ValueValidation),
+        ("fmu", &["--dev=yes"], ErrorKind::TooManyValues),
+    ] {
+        let e = parse(command, args).unwrap_err();
+        assert_eq!(
+            (e.kind(), e.exit_code()),
+            (expected, 2),
+            "{command} {args:?}: {e}"
+        );
+    }
+    let e = parse("study", &["--cant", "x"]).unwrap_err().to_string();
+    assert!(e.contains("--cant"), "{e}");
+}
+
+#[test]
+fn one_valid_invocation_per_command() {
+    let ok = |command: &str, args: &[&str]| {
+        parse(command, args).unwrap_or_else(|e| panic!("{command} {args:?}: {e}"))
+    };
+    assert!(matches!(ok("test", &[]), Command::Test(_)));
+    let Command::Study(a) = ok("study", &["--cant", "-0.05", "--jobs", "0"]) else {
+        panic!()
+    };
+    assert_eq!((a.cant, a.jobs), (Some(-0.05), Some(0)));
+    assert!(matches!(ok("fmu", &["--dev"]), Command::Fmu(a) if a.dev));
+    assert!(matches!(ok("fmu", &[]), Command::Fmu(a) if !a.dev));
+    assert!(matches!(ok("bench", &[]), Command::Bench(_)));
+    let Command::SweepBench(a) = ok("sweep-bench", &["--workers", "3"]) else {
+        panic!()
+    };
+    assert_eq!(a.workers, Some(3));
+    let Command::Contact(a) = ok("contact", &["--manchester", "--creep-law", "fastsim"]) else {
+        panic!()
+    };
+    assert!(a.manchester && a.creep_law.as_deref() == Some("fastsim"));
+    assert_eq!(
+        (a.gauge, a.inclination, a.flange_back, a.r0),
+        (1435.0, 40.0, 1360.0, 625.0)
+    );
+    assert!(matches!(ok("figures", &[]), Command::Figures(_)));
+    assert!(matches!(ok("ssp", &["--dev"]), Command::Ssp(a) if a.dev));
+    let Command::Cosim(a) = ok("cosim", &["--master", "fmpy", "--step", "0.001"]) else {
+        panic!()
+    };
+    assert_eq!(
+        (a.master.as_deref(), a.step, a.bench),
+        (Some("fmpy"), Some(1e-3), false)
+    );
+    assert!(matches!(ok("cosim", &["--bench"]), Command::Cosim(a) if a.bench));
+    let Command::Stability(a) = ok(
+        "stability",
+        &[
+            "--jobs", "2", "--start", "280", "--top", "340", "--step", "5", "--bottom", "100",
+        ],
+    ) else {
+        panic!()
+    };
+    let given = (a.jobs, a.start, a.top, a.step, a.bottom, a.threshold);
+    assert_eq!(
+        given,
+        (
+            Some(2),
+            Some(280.0),
+            Some(340.0),
+            Some(5.0),
+            Some(100.0),
+            None
+        )
+    );
+    let Command::Stability(a) = ok(
+        "stability",
+        &[
+            "--threshold",
+            "0.2",
+            "--set",
+            "yawDamper.series=1000",
+            "--set",
+            "a.b=2",
+        ],
+    ) else {
+        panic!()
+    };
+    assert_eq!(
+        a.forwarded(),
+        [
+            "--threshold",
+            "0.2",
+            "--set",
+            "yawDamper.series=1000",
+            "--set",
+            "a.b=2"
+        ]
+    );
+    let Command::Modes(a) = ok("modes", &["--speeds", "100:200:50", "--out", "/tmp/m"]) else {
+        panic!()
+    };
+    assert_eq!(a.speeds.0, [100.0, 150.0, 200.0]);
+    assert_eq!(a.out.as_deref(), Some(std::path::Path::new("/tmp/m")));
+    assert!(matches!(ok("holding", &[]), Command::Holding(_)));
+}
