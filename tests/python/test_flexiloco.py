@@ -97,7 +97,7 @@ def test_state_restored_repeats_the_future_bit_for_bit(loco):
 
 
 @pytest.mark.parametrize("name, value, rule", [
-    ("track.direction", 0, "+1 or -1"),
+    ("track.direction", 0, "must be +1 (right-hand curve) or -1"),
     ("body.mass", 0.0, "> 0"),
 ])
 def test_bad_parameter_is_refused_by_name(loco, name, value, rule):
