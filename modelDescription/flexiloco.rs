@@ -8,11 +8,12 @@
 //! the library's catalogues ([`VehicleParams`], [`crate::suspension::SecondaryParams`]); every
 //! start value is the default configuration's ([`VehicleConfig::default`]).
 
-use crate::catalogue::Catalogue;
+use crate::catalogue::{Catalogue, Choice};
 use crate::contact::CreepLaw;
 use crate::fmi2::variables::{Enumeration, ModelInfo, Start, Variability, Variable};
 use crate::models::secondary_suspension::description::FORCE_MODEL;
-use crate::models::{item_of, items, parameters};
+use crate::models::{irregularity, item_of, items, parameters, rail_window, TRACK_LENGTH};
+use crate::track::irregularity::SourceKind;
 use crate::solver::Method;
 use crate::suspension::ForceModel;
 use crate::vehicle::params::VehicleParams;
@@ -35,6 +36,10 @@ pub const INFO: ModelInfo = ModelInfo {
         ("wheelset[2].torque", TORQUE_HELD),
         ("wheelset[3].torque", TORQUE_HELD),
         ("wheelset[4].torque", TORQUE_HELD),
+        (
+            "railWindow[*",
+            "a rail window is a function of the distance, read at each wheel's position at every evaluation; its samples do not move in time",
+        ),
     ],
 };
 
@@ -52,9 +57,6 @@ pub static CREEP_LAW: Enumeration = Enumeration {
     name: "CreepLaw",
     items: &items(&CreepLaw::NAMED),
 };
-
-/// Ceiling of the track's lengths and radius \[m\] (see [`variables`]).
-pub const TRACK_LENGTH: f64 = 1e7;
 
 /// Wheels, wheelsets, bogies, assemblies per bogie.
 pub const WHEELSETS: u32 = 4;
@@ -105,6 +107,7 @@ pub mod vr {
     pub const PADS_ENABLED: u32 = 0;
     pub const RAILS_RAMP: u32 = 1;
     pub const SOLVER_INTERPOLATE: u32 = 2;
+    pub const RAILS_WINDOW: u32 = 3;
     /// String.
     pub const PAD_TABLE: u32 = 0;
 }
@@ -149,6 +152,47 @@ pub fn omega() -> u32 {
     vr::VEHICLE + VehicleParams::default().entries().len() as u32
 }
 
+/// The value references of the parameters `irregularity.*` (after `wheelset[i].omega`).
+pub fn irregularity_vrs() -> irregularity::Vrs {
+    let r = omega() + WHEELSETS;
+    irregularity::Vrs {
+        real: [r, r + 1, r + 2, r + 3],
+        integer: [5, 6, 7, 8, 9],
+        file: 1,
+    }
+}
+
+/// The value reference of `railWindow[1].s0`, the first of the rail windows
+/// ([`crate::models::rail_window`] order).
+pub fn window_vr() -> u32 {
+    omega() + WHEELSETS + 4
+}
+
+/// The sources of `irregularity.source`: none, or those of TrackIrregularity.
+pub const IRREGULARITY_SOURCES: [Choice<Option<SourceKind>>; 3] = [
+    Choice {
+        name: "none",
+        doc: "the designed track (rails only as the inputs give them)",
+        value: None,
+    },
+    Choice {
+        name: SourceKind::CHOICES[0].name,
+        doc: SourceKind::CHOICES[0].doc,
+        value: Some(SourceKind::CHOICES[0].value),
+    },
+    Choice {
+        name: SourceKind::CHOICES[1].name,
+        doc: SourceKind::CHOICES[1].doc,
+        value: Some(SourceKind::CHOICES[1].value),
+    },
+];
+
+/// `irregularity.source`.
+pub static IRREGULARITY_SOURCE: Enumeration = Enumeration {
+    name: "RailIrregularitySource",
+    items: &items(&IRREGULARITY_SOURCES),
+};
+
 /// Names of all inputs (every output depends on them directly: the rail displacements and
 /// the speed enter the contact forces at once).
 pub fn inputs() -> Vec<String> {
@@ -161,6 +205,7 @@ pub fn inputs() -> Vec<String> {
         }
     }
     v.push("v".to_string());
+    v.extend(rail_window::variables().into_iter().map(|(name, ..)| name));
     v
 }
 
@@ -285,5 +330,12 @@ pub fn variables() -> Vec<Variable> {
             .parameter(Variability::Fixed, Start::String(""))
             .describe("k_Δ table: empty = physics (eq. 3), else a file in resources/ or an absolute path"),
     ]);
+    v.extend(irregularity::rows("irregularity.", &irregularity_vrs(), &IRREGULARITY_SOURCE, 1));
+    v.push(Variable::boolean("rails.window", vr::RAILS_WINDOW)
+        .parameter(Variability::Fixed, Start::Boolean(false))
+        .describe("true: the rails under each wheel also include the railWindow inputs, read at the wheel's own position at every evaluation (connect them to a track model's windows, e.g. TrackIrregularity's)"));
+    for ((name, unit, text), n) in rail_window::variables().into_iter().zip(window_vr()..) {
+        v.push(Variable::real(name, n, unit).input(Start::Real(0.0)).describe(text));
+    }
     v
 }

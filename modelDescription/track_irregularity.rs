@@ -1,15 +1,18 @@
 //! TrackIrregularity: the displacement of both rails under the eight wheels of the
 //! locomotive from the vehicle's distance along the track, synthetic (ERRI B176 spectra) or
-//! measured (CSV file). Outputs are named as FlexiLoco's rail inputs (connect name to name).
+//! measured (CSV file). Outputs are named as FlexiLoco's rail inputs (connect name to name):
+//! the rails under each wheel `rail[i,j].*`, and each wheelset's rail window `railWindow[..]`
+//! ([`crate::models::rail_window`]), which FlexiLoco interpolates itself at every evaluation.
 //!
 //! Indices: i = 1..4 wheelsets from the front, j = 1 right, 2 left in running direction;
 //! track axes y left, z up. Wheelset i is at `s + axle[1].ahead − axle[i].behind` (`axle[1]`
 //! has no `behind`): defaults from the default vehicle ([`VehicleParams::default`]).
 
 use crate::fmi2::variables::{Enumeration, ModelInfo, Start, Variability, Variable};
-use crate::models::catalogued;
-use crate::models::flexiloco::description::TRACK_LENGTH;
+use crate::models::{catalogued, irregularity, items, rail_window};
+use crate::track::irregularity::SourceKind;
 use crate::vehicle::params::VehicleParams;
+use crate::vehicle::VehicleConfig;
 
 pub const INFO: ModelInfo = ModelInfo {
     model_name: "TrackIrregularity",
@@ -26,40 +29,7 @@ pub const WHEELSETS: u32 = 4;
 /// `source`.
 pub static SOURCE: Enumeration = Enumeration {
     name: "IrregularitySource",
-    items: &[
-        (
-            "synthetic",
-            "sum of harmonics from the spectrum, seeded random phases",
-        ),
-        (
-            "file",
-            "measured CSV file s_m,right_dy_m,right_dz_m,left_dy_m,left_dz_m",
-        ),
-    ],
-};
-
-/// `spectrum`.
-pub static SPECTRUM: Enumeration = Enumeration {
-    name: "IrregularitySpectrum",
-    items: &[(
-        "erriB176",
-        "ERRI (ORE) B176: vertical level, alignment, cross level, gauge",
-    )],
-};
-
-/// `quality`.
-pub static QUALITY: Enumeration = Enumeration {
-    name: "IrregularityQuality",
-    items: &[
-        (
-            "low",
-            "low irregularity level (A_v 4.032e-7, A_a 2.119e-7, A_g 5.32e-8 m.rad)",
-        ),
-        (
-            "high",
-            "high irregularity level (A_v 1.080e-6, A_a 6.125e-7, A_g 1.032e-7 m.rad)",
-        ),
-    ],
+    items: &items(&SourceKind::CHOICES),
 };
 
 /// Value references. Real unless noted.
@@ -75,6 +45,8 @@ pub mod vr {
     /// `+ k` for axle k + 2.
     pub const AXLE_BEHIND: u32 = 21;
     pub const FADE_IN_LENGTH: u32 = 24;
+    /// The rail windows ([`crate::models::rail_window`] order).
+    pub const WINDOWS: u32 = 25;
     /// Integer.
     pub const SOURCE: u32 = 0;
     pub const SPECTRUM: u32 = 1;
@@ -97,7 +69,7 @@ pub fn default_axles() -> (f64, [f64; 3]) {
 pub fn variables() -> Vec<Variable> {
     // Start: FlexiLoco's default `track.startDistance`, so that a measured file starting
     // at 0 covers the wheels at the start.
-    let mut v = vec![Variable::real("s", vr::S, "m").input(Start::Real(80.0))
+    let mut v = vec![Variable::real("s", vr::S, "m").input(Start::Real(VehicleConfig::default().start))
         .describe("distance along the track of the vehicle's reference point (FlexiLoco's s: the car body centre)")];
     for (base, q, text) in [
         (vr::RAIL_DY, "dy", "lateral displacement of the rail under the wheel (track y, to the left)"),
@@ -112,21 +84,16 @@ pub fn variables() -> Vec<Variable> {
         Variable::real(name, vr, unit).parameter(Variability::Fixed, Start::Real(start))
             .range(Some(min), Some(max)).describe(text)
     };
-    // Plausible ceilings: wavelengths of 1 km, beyond which an irregularity does not excite a
-    // vehicle (EN 13848's wavelength ranges end at 200 m); ten times the spectrum's level,
-    // rougher than any track in service (the high level is poor track already); axle
-    // positions within the length of the longest vehicle (FlexiLoco's ceiling of
-    // `geometry.pivotDistance`); a run-in on a track of FlexiLoco's longest.
-    let band = (0.0, 1000.0);
+    let vrs = irregularity::Vrs {
+        real: [vr::MIN_WAVELENGTH, vr::MAX_WAVELENGTH, vr::SCALE, vr::FADE_IN_LENGTH],
+        integer: [vr::SOURCE, vr::SPECTRUM, vr::QUALITY, vr::SEED, vr::HARMONICS],
+        file: vr::FILE,
+    };
+    let mut rows = irregularity::rows("", &vrs, &SOURCE, 1).into_iter();
+    v.extend(rows.by_ref().take(3));
+    // Axle positions within the length of the longest vehicle (FlexiLoco's ceiling of
+    // `geometry.pivotDistance`).
     let body = catalogued(&VehicleParams::default(), "geometry.pivotDistance").0.max;
-    v.extend([
-        param("band.minWavelength", vr::MIN_WAVELENGTH, "m", 3.0, band,
-              "shortest wavelength of the synthetic irregularity (> 0)"),
-        param("band.maxWavelength", vr::MAX_WAVELENGTH, "m", 150.0, band,
-              "longest wavelength of the synthetic irregularity (> band.minWavelength)"),
-        param("scale", vr::SCALE, "1", 1.0, (0.0, 10.0),
-              "amplitude factor of the synthetic irregularity (0 = designed track, 1 = the spectrum)"),
-    ]);
     let (ahead, behind) = default_axles();
     v.push(param("axle[1].ahead", vr::AXLE1_AHEAD, "m", ahead, (-body, body),
                  "distance of wheelset 1 ahead of the point s refers to (default vehicle: body centre to leading axle)"));
@@ -135,23 +102,9 @@ pub fn variables() -> Vec<Variable> {
         v.push(param(&name, vr::AXLE_BEHIND + k as u32, "m", *b, (0.0, body),
                      "distance of this wheelset behind wheelset 1 (default vehicle)"));
     }
-    v.push(param("fadeIn.length", vr::FADE_IN_LENGTH, "m", 50.0, (0.0, TRACK_LENGTH),
-              "run-in: the irregularity grows from zero (cosine ramp) over this length of track, \
-               from where wheelset 1 stands at initialization (the vehicle starts in equilibrium \
-               on the designed track); 0 = none"));
-    v.extend([
-        Variable::enumeration("source", vr::SOURCE, &SOURCE)
-            .parameter(Variability::Fixed, Start::Integer(1)).describe("where the irregularity comes from"),
-        Variable::enumeration("spectrum", vr::SPECTRUM, &SPECTRUM)
-            .parameter(Variability::Fixed, Start::Integer(1)).describe("spectrum of the synthetic irregularity"),
-        Variable::enumeration("quality", vr::QUALITY, &QUALITY)
-            .parameter(Variability::Fixed, Start::Integer(2)).describe("quality level of the spectrum"),
-        Variable::integer("seed", vr::SEED).parameter(Variability::Fixed, Start::Integer(1))
-            .range(Some(0.0), None).describe("seed of the random phases (the same seed gives the same track)"),
-        Variable::integer("harmonics", vr::HARMONICS).parameter(Variability::Fixed, Start::Integer(1024))
-            .range(Some(1.0), Some(100_000.0)).describe("number of harmonics of each component"),
-        Variable::string("file", vr::FILE).parameter(Variability::Fixed, Start::String(""))
-            .describe("measured CSV file (source = file): a file in resources/ or an absolute path"),
-    ]);
+    v.extend(rows);
+    for ((name, unit, text), n) in rail_window::variables().into_iter().zip(0..) {
+        v.push(Variable::real(name, vr::WINDOWS + n, unit).output(&["s"]).describe(text));
+    }
     v
 }

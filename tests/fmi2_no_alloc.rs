@@ -34,7 +34,7 @@ fn set_step_get_allocates_nothing() {
                 .find(|v| v.vr == vr && v.causality == Causality::Input)
                 .unwrap()
                 .name;
-            ty.info.can_interpolate_inputs && !ty.info.held_inputs.iter().any(|(n, _)| n == name)
+            ty.info.can_interpolate_inputs && ty.info.held(name).is_none()
         });
         let before = allocations();
         let mut t = 0.0;

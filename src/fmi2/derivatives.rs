@@ -68,7 +68,7 @@ impl Instance {
                 let msg = format!("{:?} {rule}", v.name);
                 return self.fail(F, msg);
             }
-            if let Some((name, why)) = self.ty.info.held_inputs.iter().find(|(n, _)| *n == v.name) {
+            if let Some((name, why)) = self.ty.info.held(&v.name) {
                 held.push(format!(
                     "{name:?} is held within a step ({why}): its derivative is ignored"
                 ));
@@ -76,7 +76,7 @@ impl Instance {
         }
         for (&vr, &x) in vrs.iter().zip(vals) {
             let name = &self.table[self.index[Base::Real as usize][vr as usize]].name;
-            if !self.ty.info.held_inputs.iter().any(|(n, _)| n == name) {
+            if self.ty.info.held(name).is_none() {
                 self.rates[vr as usize] = x;
             }
         }

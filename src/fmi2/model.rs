@@ -168,7 +168,7 @@ pub trait Model {
 pub trait Algebraic {
     /// Sets the outputs for the inputs at `dt` \[s\] into a step with input derivatives
     /// `rates` (read the inputs with [`at`]).
-    fn outputs(&self, values: &mut Values, rates: &[f64], dt: f64) -> Result<(), String>;
+    fn outputs(&mut self, values: &mut Values, rates: &[f64], dt: f64) -> Result<(), String>;
 }
 
 /// The [`Model`] of an [`Algebraic`] one: every step evaluates it at the inputs of the end

@@ -226,8 +226,19 @@ pub struct ModelInfo {
     /// a communication step from the derivatives of fmi2SetRealInputDerivatives.
     pub can_interpolate_inputs: bool,
     /// Continuous inputs the model holds within a step even so (their derivatives are
-    /// ignored with a warning), each with the reason.
+    /// ignored with a warning), each with the reason; a name ending in `*` stands for every
+    /// input that begins with what precedes it.
     pub held_inputs: &'static [(&'static str, &'static str)],
+}
+
+impl ModelInfo {
+    /// The entry of [`ModelInfo::held_inputs`] that holds the input `name`, if any.
+    pub fn held(&self, name: &str) -> Option<&(&'static str, &'static str)> {
+        self.held_inputs.iter().find(|(n, _)| match n.strip_suffix('*') {
+            Some(prefix) => name.starts_with(prefix),
+            None => *n == name,
+        })
+    }
 }
 
 /// Checks a table against the rules of FMI 2.0 and of this project: unique names, value

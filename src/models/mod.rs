@@ -4,7 +4,9 @@
 //! ([`bind`], [`chosen`]).
 
 pub mod flexiloco;
+pub mod irregularity;
 pub mod linear_oscillator;
+pub mod rail_window;
 pub mod secondary_suspension;
 pub mod track_irregularity;
 pub mod traction_drive;
@@ -12,6 +14,11 @@ pub mod traction_drive;
 use crate::catalogue::{Catalogue, Choice, ParamInfo};
 use crate::fmi2::model::{ModelType, Named};
 use crate::fmi2::variables::{Start, Variability, Variable};
+
+/// Ceiling of a track's lengths and radius \[m\]: a radius of 10 000 km is straight track for
+/// any vehicle, and no element of a line is longer (distances stay resolved to 2 nm in double
+/// precision).
+pub const TRACK_LENGTH: f64 = 1e7;
 
 /// Every FMU this binary serves; fmi2Instantiate picks one by GUID.
 pub static MODELS: &[&ModelType] = &[

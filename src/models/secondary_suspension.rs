@@ -106,7 +106,7 @@ impl Suspension {
 }
 
 impl Algebraic for Suspension {
-    fn outputs(&self, values: &mut Values, rates: &[f64], dt: f64) -> Result<(), String> {
+    fn outputs(&mut self, values: &mut Values, rates: &[f64], dt: f64) -> Result<(), String> {
         let f = self.evaluate(values, rates, dt)?;
         let out = &mut values.real;
         for (i, s) in f.springs.iter().enumerate() {

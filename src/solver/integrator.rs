@@ -288,6 +288,13 @@ impl<S: OdeSystem> Integrator<S> {
         &mut self.system
     }
 
+    /// The system, mutably, for a change that leaves `f` as it was wherever it has been
+    /// evaluated (e.g. more of the same input data): the cached derivative, a step past `t()`
+    /// and the counters stay.
+    pub fn system_mut_keeping_evaluations(&mut self) -> &mut S {
+        &mut self.system
+    }
+
     /// Whether the system's last evaluation was `f(t(), y())` with the system as it is, so
     /// that what the system records during an evaluation belongs to the current state. True
     /// after `advance_to` has taken a step (the last evaluation is the derivative at the new

@@ -74,11 +74,17 @@ impl Model {
         let o = layout::wheelset(i);
         let v = self.v;
         let r0 = self.table.pair().wheel_radius();
+        let x = self.distance(t) + self.stations.x[st_wheelset(i)];
+        let (along, slope) = self.along.at(i, x).map_err(|reason| Failure::Rails {
+            wheelset: i + 1,
+            reason,
+        })?;
+        let add = |a: [f64; 2], b: [f64; 2], w: f64| [a[0] + w * b[0], a[1] + w * b[1]];
         let rails = RailDisplacement {
-            lateral: self.rails.lateral_at(i, t),
-            vertical: self.rails.vertical_at(i, t),
-            lateral_rate: self.rails.lateral_rate(i),
-            vertical_rate: self.rails.vertical_rate(i),
+            lateral: add(self.rails.lateral_at(i, t), along.dy, 1.0),
+            vertical: add(self.rails.vertical_at(i, t), along.dz, 1.0),
+            lateral_rate: add(self.rails.lateral_rate(i), slope.dy, v),
+            vertical_rate: add(self.rails.vertical_rate(i), slope.dz, v),
         };
         let pose = WheelsetPose {
             y: y[o + 1],

@@ -7,6 +7,7 @@ use super::params::ParamError;
 use crate::contact::ContactError;
 use crate::solver::SolveError;
 use crate::suspension::SuspensionError;
+use crate::track::irregularity::IrregularityError;
 use crate::track::TrackError;
 
 /// A physical failure found while evaluating the equations of motion.
@@ -45,6 +46,14 @@ pub enum Failure {
     },
     /// A track query failed (non-finite distance).
     Track(TrackError),
+    /// The rails along the track cannot be served at a wheelset (outside a measured file or
+    /// a rail window).
+    Rails {
+        /// Wheelset 1…4.
+        wheelset: usize,
+        /// The irregularity module's reason.
+        reason: IrregularityError,
+    },
 }
 
 impl fmt::Display for Failure {
@@ -66,6 +75,7 @@ impl fmt::Display for Failure {
                 write!(f, "secondary suspension of bogie {bogie}: {reason}")
             }
             Self::Track(e) => write!(f, "track: {e}"),
+            Self::Rails { wheelset, reason } => write!(f, "rails of wheelset {wheelset}: {reason}"),
         }
     }
 }

@@ -2,9 +2,11 @@
 
 use super::config::VehicleConfig;
 use super::error::VehicleError;
-use super::layout::{STATES, WHEELSETS};
+use super::layout::{st_wheelset, STATES, WHEELSETS};
 use super::model::{check_speed, Model};
 use super::outputs::Outputs;
+use super::rails::RailsAlong;
+use crate::track::irregularity::RailWindow;
 use crate::solver::{Integrator, SolveError, SolverState, Stats};
 use crate::track::{RailDisplacements, WheelSide};
 
@@ -141,6 +143,35 @@ impl Locomotive {
     /// Replaces all rail displacements, with their rates if any (see [`RailDisplacements`]).
     pub fn set_rails(&mut self, rails: RailDisplacements) {
         self.ig.system_mut().rails = rails;
+    }
+
+    /// The rails along the track beyond the point inputs ([`RailsAlong`]): what the model
+    /// evaluates at each wheelset's own track position at every evaluation. Not part of a
+    /// [`Snapshot`]: a restored locomotive keeps the rails it has.
+    pub fn rails_along_mut(&mut self) -> &mut RailsAlong {
+        &mut self.ig.system_mut().along
+    }
+
+    /// Hands over each wheelset's rail window (see [`RailsAlong::windows`]). Windows that
+    /// agree with the present ones where both hold samples describe the same rails: the
+    /// integrator keeps what it has evaluated (a step past the current time stays valid).
+    pub fn set_rail_windows(&mut self, windows: [RailWindow; WHEELSETS]) {
+        let same = self.ig.system().along.windows.is_some_and(|old| {
+            old.iter().zip(&windows).all(|(a, b)| a.agrees_with(b))
+        });
+        let m = if same {
+            self.ig.system_mut_keeping_evaluations()
+        } else {
+            self.ig.system_mut()
+        };
+        m.along.windows = Some(windows);
+    }
+
+    /// Each wheelset's position ahead of the body centre's frame \[m\] (where the rails
+    /// along the track are read, ahead of [`Outputs::s`]'s frame part).
+    pub fn wheelset_positions(&self) -> [f64; WHEELSETS] {
+        let x = self.ig.system().stations.x;
+        core::array::from_fn(|i| x[st_wheelset(i)])
     }
 
     /// Integrates to time `t` \[s\] and refreshes the outputs. On an error the model stays at

@@ -145,6 +145,7 @@ mod model;
 pub mod modes;
 pub mod outputs;
 pub mod params;
+pub mod rails;
 mod report;
 mod suspension;
 

@@ -4,6 +4,7 @@ use super::config::{Limits, SpeedHold, VehicleConfig};
 use super::error::VehicleError;
 use super::layout::{Stations, WHEELSETS};
 use super::params::{Catalogue, StaticLoads, VehicleParams};
+use super::rails::RailsAlong;
 use super::report::Report;
 use crate::contact::{ContactTable, RailDisplacement, Running, WheelsetPose, WheelsetRates};
 use crate::suspension::{BogieSecondary, SecondaryParams};
@@ -47,6 +48,8 @@ pub struct Model {
     /// Traction torque per wheelset [N·m].
     pub(super) torque: [f64; WHEELSETS],
     pub(super) rails: RailDisplacements,
+    /// The rails along the track, beyond `rails`.
+    pub(super) along: RailsAlong,
     /// What the last evaluation found.
     pub(super) report: Report,
 }
@@ -105,6 +108,7 @@ impl Model {
             t_ref: 0.0,
             torque: [0.0; WHEELSETS],
             rails: RailDisplacements::zero(),
+            along: RailsAlong::default(),
             report: Report::default(),
         };
         // The rolling radius depends on the approach and the creep forces (vertical parts)

@@ -18,11 +18,12 @@ mod tests;
 use std::cell::OnceCell;
 use std::path::Path;
 
-use super::{bind, chosen};
+use super::{bind, chosen, irregularity, rail_window};
 use crate::contact::CreepLaw;
 use crate::fmi2::model::{Model, ModelType, Named, Resources, StepError, Values};
 use crate::solver::Method;
 use crate::suspension::{CharacteristicSource, ForceModel};
+use crate::track::irregularity::RailWindow;
 use crate::track::{CurveDirection, RailDisplacements, TrackParams, WheelSide, WHEELSETS};
 use crate::vehicle::{layout::STATES, Locomotive, Outputs, VehicleConfig};
 use description::{vr, BOGIES, SPRINGS};
@@ -72,7 +73,20 @@ fn build(values: &Values, resources: &Resources) -> Result<Box<dyn Model>, Strin
             .map_err(|e| format!("pad.table: {e}"))?;
         cfg.characteristic = CharacteristicSource::Table(path);
     }
-    let loco = Locomotive::new(cfg).map_err(|e| e.to_string())?;
+    let start = cfg.start;
+    let mut loco = Locomotive::new(cfg).map_err(|e| e.to_string())?;
+    let vars = description::variables();
+    let p = Named::new(&vars, values);
+    let sources = &description::IRREGULARITY_SOURCES;
+    if let Some(kind) = chosen(&p, "irregularity.source", sources)? {
+        let offsets = loco.wheelset_positions();
+        let track = irregularity::build(&p, "irregularity.", kind, offsets, start, resources)?;
+        loco.rails_along_mut().irregularity = Some(track);
+    }
+    let window = p.boolean("rails.window")?.then(|| {
+        let at = description::window_vr() as usize;
+        (at, [RailWindow::default(); WHEELSETS])
+    });
     let mut me = Loco {
         loco,
         held: Held::default(),
@@ -80,6 +94,7 @@ fn build(values: &Values, resources: &Resources) -> Result<Box<dyn Model>, Strin
         ramp_from: Rails::default(),
         state: OnceCell::new(),
         omega_at: description::omega() as usize,
+        window,
     };
     me.apply_inputs(values)?;
     me.ramp_from = (me.held.dy, me.held.dz);
@@ -132,10 +147,21 @@ struct Loco {
     state: OnceCell<Vec<f64>>,
     /// The value reference of `wheelset[1].omega`.
     omega_at: usize,
+    /// With `rails.window`: the value reference of `railWindow[1].s0` and the windows last
+    /// handed to the locomotive.
+    window: Option<(usize, [RailWindow; WHEELSETS])>,
 }
 
 impl Loco {
     fn apply_inputs(&mut self, values: &Values) -> Result<(), String> {
+        if let Some((at, held)) = &mut self.window {
+            let mut now = *held;
+            rail_window::read(&values.real[*at..*at + rail_window::VALUES], &mut now)?;
+            if now != *held {
+                *held = now;
+                self.loco.set_rail_windows(now);
+            }
+        }
         let now = Held::from(values);
         if now == self.held {
             return Ok(());

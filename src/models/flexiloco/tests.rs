@@ -2,6 +2,7 @@ use super::*;
 use crate::catalogue::Catalogue;
 use crate::fmi2::variables::{check_table, Start, Variable};
 use crate::suspension::SecondaryParams;
+use crate::track::irregularity::SourceKind;
 
 /// The value reference of the variable `name`.
 fn at(vars: &[Variable], name: &str) -> usize {
@@ -82,4 +83,40 @@ fn an_enumeration_value_that_is_no_item_is_refused_by_name() {
         let e = config(&values).unwrap_err();
         assert!(e.starts_with(&format!("{name} = {bad}: must be one of 1 = ")), "{e}");
     }
+}
+
+#[test]
+fn the_rails_a_wheel_sees_are_track_irregularitys_outputs_at_the_same_s() {
+    use crate::models::track_irregularity as ti;
+    let vars = description::variables();
+    let mut values = Values::start(&vars);
+    values.integer[at(&vars, "irregularity.source")] = 2; // synthetic
+    values.integer[at(&vars, "irregularity.seed")] = 7;
+    let p = Named::new(&vars, &values);
+    let mut loco = Locomotive::new(config(&values).unwrap()).unwrap();
+    let start = p.real("track.startDistance").unwrap();
+    let offsets = loco.wheelset_positions();
+    let track = irregularity::build(&p, "irregularity.", SourceKind::Synthetic, offsets, start, &Resources(None));
+    loco.rails_along_mut().irregularity = Some(track.unwrap());
+    // TrackIrregularity with the same seed, its run-in from the same start.
+    let tvars = ti::description::variables();
+    let mut tv = Values::start(&tvars);
+    tv.integer[ti::description::vr::SEED as usize] = 7;
+    tv.real[ti::description::vr::S as usize] = start;
+    let mut track = (ti::TYPE.build)(&tv, &Resources(None)).unwrap();
+    for s in [start, start + 30.0, start + 61.7, start + 250.0] {
+        tv.real[ti::description::vr::S as usize] = s;
+        track.update(&mut tv).unwrap();
+        for (i, x) in offsets.iter().enumerate() {
+            let (r, _) = loco.rails_along_mut().at(i, s + x).unwrap();
+            for j in 0..2 {
+                let dy = tv.real[ti::description::vr::RAIL_DY as usize + 2 * i + j];
+                let dz = tv.real[ti::description::vr::RAIL_DZ as usize + 2 * i + j];
+                assert!((r.dy[j] - dy).abs() <= 1e-12 && (r.dz[j] - dz).abs() <= 1e-12, "s {s}, wheel {i},{j}");
+            }
+        }
+    }
+    // Past the run-in the rails are millimetres off the designed track.
+    let (r, _) = loco.rails_along_mut().at(0, start + 250.0).unwrap();
+    assert!(r.dy[0].abs() > 1e-5 && r.dy[0].abs() < 0.02, "{:?}", r);
 }

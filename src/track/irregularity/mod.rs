@@ -12,9 +12,14 @@
 //!
 //! so gauge = dy_left − dy_right and cross level = dz_left − dz_right = 2b θ.
 //!
+//! The rails are sampled on a fixed grid along the track and joined by cubics ([`line`]), so
+//! that every model that has the samples — the synthesis or file itself, or a window of them
+//! handed over by a track model — sees the same rails.
+//!
 //! Wheel positions: wheelset i (from the front) is `offsets[i]` ahead of the reference point
 //! whose distance `s` is given (for FlexiLoco the car body centre).
 
+pub mod line;
 pub mod measured;
 pub mod spectrum;
 pub mod synthesis;
@@ -24,11 +29,14 @@ mod tests;
 use std::fmt;
 use std::path::{Path, PathBuf};
 
+pub use line::{RailLine, RailWindow, SPACING, WINDOW_POINTS};
 pub use measured::Measured;
 pub use spectrum::{Component, Level, Spectrum};
 pub use synthesis::{Synthetic, SyntheticParams};
 
 use super::wheels::WHEELSETS;
+use crate::catalogue::Choice;
+use line::Source;
 use spectrum::HALF_SPACING;
 
 /// The rails under one wheelset, `[right, left]` (FMU j = 1, 2) \[m\].
@@ -47,14 +55,6 @@ impl RailPoint {
         RailPoint {
             dy: [a - 0.5 * g, a + 0.5 * g],
             dz: [z - h, z + h],
-        }
-    }
-
-    /// Both rails' displacements times `w`.
-    fn scaled(self, w: f64) -> Self {
-        RailPoint {
-            dy: self.dy.map(|d| w * d),
-            dz: self.dz.map(|d| w * d),
         }
     }
 }
@@ -83,6 +83,10 @@ pub enum IrregularityError {
     },
     /// A non-finite distance.
     NonFiniteDistance { s: f64 },
+    /// A rail window's origin that is not a grid point.
+    OffGrid { origin: f64 },
+    /// A point outside the part of a rail window the cubics can serve.
+    OutsideWindow { x: f64, from: f64, to: f64 },
 }
 
 impl fmt::Display for IrregularityError {
@@ -111,16 +115,20 @@ impl fmt::Display for IrregularityError {
                 file.display()
             ),
             Self::NonFiniteDistance { s } => write!(f, "s = {s}: must be finite"),
+            Self::OffGrid { origin } => write!(
+                f,
+                "window origin {origin} m: must be a multiple of the sample spacing {SPACING} m"
+            ),
+            Self::OutsideWindow { x, from, to } => write!(
+                f,
+                "x = {x} m is outside the rail window ({from} to {to} m): the track model's \
+                 window lags the vehicle by more than its preview"
+            ),
         }
     }
 }
 
 impl std::error::Error for IrregularityError {}
-
-enum Source {
-    Synthetic(Synthetic),
-    Measured(Measured),
-}
 
 /// A run-in: the irregularity grows from zero to its full size along the track,
 /// `w(x) = ½·(1 − cos(π·(x − start)/length))` for `start < x < start + length`, 0 before and
@@ -160,12 +168,39 @@ impl FadeIn {
     }
 }
 
+/// Where an irregularity comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SourceKind {
+    /// The synthesis from the spectrum ([`synthesis`]).
+    Synthetic,
+    /// A measured file ([`measured`]).
+    File,
+}
+
+impl SourceKind {
+    /// The sources by name (as `source` names them).
+    pub const CHOICES: [Choice<SourceKind>; 2] = [
+        Choice {
+            name: "synthetic",
+            doc: "sum of harmonics from the spectrum, seeded random phases",
+            value: SourceKind::Synthetic,
+        },
+        Choice {
+            name: "file",
+            doc: "measured CSV file s_m,right_dy_m,right_dz_m,left_dy_m,left_dz_m",
+            value: SourceKind::File,
+        },
+    ];
+}
+
 /// An irregular track seen by the four wheelsets.
 pub struct TrackIrregularity {
-    source: Source,
+    line: RailLine,
     offsets: [f64; WHEELSETS],
-    fade_in: Option<FadeIn>,
 }
+
+/// The offsets of the synthesis's four points: one evaluation makes four samples.
+const BLOCK_OFFSETS: [f64; line::BLOCK] = [0.0, SPACING, 2.0 * SPACING, 3.0 * SPACING];
 
 impl TrackIrregularity {
     /// A synthesis from the spectrum; `offsets` \[m\]: each wheelset's position ahead of the
@@ -174,52 +209,82 @@ impl TrackIrregularity {
         p: &SyntheticParams,
         offsets: [f64; WHEELSETS],
     ) -> Result<Self, IrregularityError> {
-        let source = Source::Synthetic(Synthetic::new(p, offsets)?);
+        Self::checked_offsets(offsets)?;
+        let source = Source::Synthetic(Synthetic::new(p, BLOCK_OFFSETS)?);
         Ok(TrackIrregularity {
-            source,
+            line: RailLine::new(source),
             offsets,
-            fade_in: None,
         })
     }
 
     /// A measured file (see [`measured`]).
     pub fn measured(file: &Path, offsets: [f64; WHEELSETS]) -> Result<Self, IrregularityError> {
+        Self::checked_offsets(offsets)?;
         let source = Source::Measured(Measured::read(file)?);
         Ok(TrackIrregularity {
-            source,
+            line: RailLine::new(source),
             offsets,
-            fade_in: None,
         })
     }
 
-    /// The same track with a run-in ([`FadeIn`]) at the wheels' track positions.
+    fn checked_offsets(offsets: [f64; WHEELSETS]) -> Result<(), IrregularityError> {
+        match offsets.iter().find(|x| !x.is_finite()) {
+            Some(&value) => Err(IrregularityError::InvalidParameter {
+                name: "axle positions",
+                value,
+                rule: "finite",
+            }),
+            None => Ok(()),
+        }
+    }
+
+    /// The same track with a run-in ([`FadeIn`]) along the track.
     pub fn with_fade_in(self, fade_in: FadeIn) -> Self {
         TrackIrregularity {
-            fade_in: Some(fade_in),
+            line: self.line.with_fade_in(fade_in),
             ..self
         }
     }
 
+    /// Wheelset i's position ahead of the reference point \[m\].
+    pub fn offsets(&self) -> [f64; WHEELSETS] {
+        self.offsets
+    }
+
     /// The rails under each wheelset, the reference point at `s` \[m\]. Allocates nothing
     /// (but an error).
-    pub fn under_wheels(&self, s: f64) -> Result<[RailPoint; WHEELSETS], IrregularityError> {
+    pub fn under_wheels(&mut self, s: f64) -> Result<[RailPoint; WHEELSETS], IrregularityError> {
+        Ok(self.under_wheels_with_slopes(s)?.map(|(r, _)| r))
+    }
+
+    /// The rails under each wheelset and their slopes d/ds, the reference point at `s` \[m\].
+    pub fn under_wheels_with_slopes(
+        &mut self,
+        s: f64,
+    ) -> Result<[(RailPoint, RailPoint); WHEELSETS], IrregularityError> {
         if !s.is_finite() {
             return Err(IrregularityError::NonFiniteDistance { s });
         }
-        let mut out = match &self.source {
-            Source::Synthetic(syn) => syn.components(s).map(RailPoint::from_components),
-            Source::Measured(m) => {
-                let mut out = [RailPoint::default(); WHEELSETS];
-                for (o, x) in out.iter_mut().zip(self.offsets) {
-                    *o = m.at(s + x)?;
-                }
-                out
-            }
-        };
-        if let Some(f) = &self.fade_in {
-            for (o, x) in out.iter_mut().zip(self.offsets) {
-                *o = o.scaled(f.weight(s + x));
-            }
+        let mut out = [(RailPoint::default(), RailPoint::default()); WHEELSETS];
+        for (o, x) in out.iter_mut().zip(self.offsets) {
+            *o = self.at(s + x)?;
+        }
+        Ok(out)
+    }
+
+    /// The rails at track position `x` \[m\] and their slope d/dx.
+    pub fn at(&mut self, x: f64) -> Result<(RailPoint, RailPoint), IrregularityError> {
+        self.line.at(x)
+    }
+
+    /// The rail window of each wheelset ([`RailLine::window`]), the reference point at `s`.
+    pub fn windows(&mut self, s: f64) -> Result<[RailWindow; WHEELSETS], IrregularityError> {
+        if !s.is_finite() {
+            return Err(IrregularityError::NonFiniteDistance { s });
+        }
+        let mut out = [RailWindow::default(); WHEELSETS];
+        for (o, x) in out.iter_mut().zip(self.offsets) {
+            *o = self.line.window(s + x)?;
         }
         Ok(out)
     }

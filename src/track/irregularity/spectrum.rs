@@ -24,6 +24,7 @@
 //! literature, e.g. Claus & Schiehlen, Vehicle System Dynamics 29 (1998) suppl.); the
 //! constants were checked against several independent published implementations.
 
+use crate::catalogue::Choice;
 use crate::track::CONTACT_SPACING;
 
 /// Ω_c \[rad/m\].
@@ -42,6 +43,22 @@ pub enum Level {
     Low,
     /// High irregularity.
     High,
+}
+
+impl Level {
+    /// The levels by name (as `quality` names them).
+    pub const CHOICES: [Choice<Level>; 2] = [
+        Choice {
+            name: "low",
+            doc: "low irregularity level (A_v 4.032e-7, A_a 2.119e-7, A_g 5.32e-8 m.rad)",
+            value: Level::Low,
+        },
+        Choice {
+            name: "high",
+            doc: "high irregularity level (A_v 1.080e-6, A_a 6.125e-7, A_g 1.032e-7 m.rad)",
+            value: Level::High,
+        },
+    ];
 }
 
 /// The four irregularity components the synthesis produces, in this order.
@@ -79,6 +96,13 @@ pub struct Spectrum {
 }
 
 impl Spectrum {
+    /// The spectra by name (as `spectrum` names them): ERRI B176, the one there is.
+    pub const CHOICES: [Choice<()>; 1] = [Choice {
+        name: "erriB176",
+        doc: "ERRI (ORE) B176: vertical level, alignment, cross level, gauge",
+        value: (),
+    }];
+
     /// The published constants of `level`.
     pub fn erri_b176(level: Level) -> Self {
         match level {

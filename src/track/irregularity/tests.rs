@@ -42,7 +42,7 @@ fn welch(x: &[f64], ds: f64, n: usize, bins: std::ops::Range<usize>) -> Vec<(f64
 }
 
 /// The four components recovered from the rails of wheelset 1 along `len` samples.
-fn from_rails(t: &TrackIrregularity, ds: f64, len: usize) -> [Vec<f64>; 4] {
+fn from_rails(t: &mut TrackIrregularity, ds: f64, len: usize) -> [Vec<f64>; 4] {
     let mut c: [Vec<f64>; 4] = Default::default();
     for k in 0..len {
         let r = t.under_wheels(k as f64 * ds).unwrap()[0];
@@ -70,8 +70,8 @@ fn welch_psd_of_the_rails_is_the_spectrum_within_3_db_for_two_seeds() {
             ..SyntheticParams::default()
         };
         let spectrum = Spectrum::erri_b176(p.level);
-        let t = TrackIrregularity::synthetic(&p, [0.0; 4]).unwrap();
-        let comps = from_rails(&t, ds, len);
+        let mut t = TrackIrregularity::synthetic(&p, [0.0; 4]).unwrap();
+        let comps = from_rails(&mut t, ds, len);
         // Bins of the band [2π/150, 2π/3] rad/m, three bins (the Hann main lobe and more)
         // away from its edges.
         let bin = TAU / (n as f64 * ds);
@@ -126,9 +126,9 @@ fn the_level_variance_is_the_integral_of_the_spectrum() {
 fn the_same_seed_gives_the_same_signal_another_seed_another() {
     let p = SyntheticParams::default();
     let offsets = [5.6, 3.1, -3.1, -5.6];
-    let a = TrackIrregularity::synthetic(&p, offsets).unwrap();
-    let b = TrackIrregularity::synthetic(&p, offsets).unwrap();
-    let c = TrackIrregularity::synthetic(&SyntheticParams { seed: 2, ..p }, offsets).unwrap();
+    let mut a = TrackIrregularity::synthetic(&p, offsets).unwrap();
+    let mut b = TrackIrregularity::synthetic(&p, offsets).unwrap();
+    let mut c = TrackIrregularity::synthetic(&SyntheticParams { seed: 2, ..p }, offsets).unwrap();
     let mut differ = 0.0_f64;
     for k in 0..500 {
         let s = 0.37 * k as f64;
@@ -146,8 +146,8 @@ fn the_same_seed_gives_the_same_signal_another_seed_another() {
 #[test]
 fn wheels_see_the_same_track_shifted_by_their_offsets() {
     let offsets = [5.6, 3.1, -3.1, -5.6];
-    let t = TrackIrregularity::synthetic(&SyntheticParams::default(), offsets).unwrap();
-    let front = TrackIrregularity::synthetic(&SyntheticParams::default(), [0.0; 4]).unwrap();
+    let mut t = TrackIrregularity::synthetic(&SyntheticParams::default(), offsets).unwrap();
+    let mut front = TrackIrregularity::synthetic(&SyntheticParams::default(), [0.0; 4]).unwrap();
     for s in [0.0, 17.3, 812.9] {
         let got = t.under_wheels(s).unwrap();
         for (i, x) in offsets.iter().enumerate() {
@@ -163,9 +163,9 @@ fn wheels_see_the_same_track_shifted_by_their_offsets() {
 #[test]
 fn fade_in_is_zero_before_its_start_full_after_and_half_at_its_middle() {
     let offsets = [5.6, 3.1, -3.1, -5.6];
-    let full = TrackIrregularity::synthetic(&SyntheticParams::default(), offsets).unwrap();
+    let mut full = TrackIrregularity::synthetic(&SyntheticParams::default(), offsets).unwrap();
     let fade = FadeIn::new(100.0, 40.0).unwrap();
-    let t = TrackIrregularity::synthetic(&SyntheticParams::default(), offsets)
+    let mut t = TrackIrregularity::synthetic(&SyntheticParams::default(), offsets)
         .unwrap()
         .with_fade_in(fade);
     // Wheelset 1 at track position s + 5.6: before 100 m nothing, at 120 m half (cos ramp:
@@ -217,7 +217,7 @@ fn zero_scale_is_the_designed_track_exactly() {
         scale: 0.0,
         ..SyntheticParams::default()
     };
-    let t = TrackIrregularity::synthetic(&p, [1.0; 4]).unwrap();
+    let mut t = TrackIrregularity::synthetic(&p, [1.0; 4]).unwrap();
     assert_eq!(t.under_wheels(123.4).unwrap(), [RailPoint::default(); 4]);
 }
 
@@ -253,7 +253,7 @@ fn bad_parameters_are_named() {
     );
     bad(SyntheticParams { scale: -1.0, ..d }, "scale = -1");
     bad(SyntheticParams { harmonics: 0, ..d }, "harmonics = 0");
-    let t = TrackIrregularity::synthetic(&d, [0.0; 4]).unwrap();
+    let mut t = TrackIrregularity::synthetic(&d, [0.0; 4]).unwrap();
     assert!(t
         .under_wheels(f64::NAN)
         .unwrap_err()
@@ -326,4 +326,104 @@ fn measured_file_errors_name_file_and_line() {
         .unwrap_err()
         .to_string();
     assert!(e.starts_with("/nonexistent/t.csv: cannot be read"), "{e}");
+}
+
+/// A window holding `f` at its grid points, origin at grid index `first`.
+fn window_of(first: i64, f: impl Fn(f64) -> f64) -> RailWindow {
+    let mut w = RailWindow {
+        first,
+        ..RailWindow::default()
+    };
+    for (j, s) in w.samples.iter_mut().enumerate() {
+        *s = [f((first + j as i64) as f64 * SPACING); 4];
+    }
+    w
+}
+
+#[test]
+fn the_cubics_keep_a_sine_as_their_frequency_response_says() {
+    // Catmull-Rom at the middle of an interval, for samples of sin(Ωx): the value is
+    // (9 cos(Ωh/2) − cos(3Ωh/2))/8 · sin(Ωx) (sum of the four weighted samples). 1 m
+    // wavelength: 0.9916, the 0.9 % the spacing's documentation promises.
+    for wavelength in [1.0, 3.0] {
+        let k = TAU / wavelength;
+        let w = window_of(-4, |x| (k * x).sin());
+        let gain = (9.0 * (0.5 * k * SPACING).cos() - (1.5 * k * SPACING).cos()) / 8.0;
+        for j in 0..12 {
+            let x = (j as f64 + 0.5) * SPACING;
+            let (r, _) = w.at(x).unwrap();
+            assert!((r.dy[0] - gain * (k * x).sin()).abs() < 1e-12, "λ {wavelength}, x {x}");
+        }
+        if wavelength == 1.0 {
+            assert!((gain - 0.9916).abs() < 1e-4, "{gain}");
+        }
+        // At the samples the cubics pass through them; the slope is continuous there.
+        let (r, _) = w.at(5.0 * SPACING).unwrap();
+        assert_eq!(r.dz[1], (k * 5.0 * SPACING).sin());
+        let (_, left) = w.at(5.0 * SPACING - 1e-9).unwrap();
+        let (_, right) = w.at(5.0 * SPACING).unwrap();
+        assert!((left.dy[0] - right.dy[0]).abs() < 1e-6 * k);
+    }
+}
+
+#[test]
+fn the_slope_is_the_derivative_of_the_rails() {
+    let mut t = TrackIrregularity::synthetic(&SyntheticParams::default(), [0.0; 4]).unwrap();
+    for s in [100.03, 250.5, 731.2] {
+        let (_, slope) = t.under_wheels_with_slopes(s).unwrap()[0];
+        let d = 1e-6;
+        let (a, b) = (t.under_wheels(s - d).unwrap()[0], t.under_wheels(s + d).unwrap()[0]);
+        for j in 0..2 {
+            let fd = (b.dy[j] - a.dy[j]) / (2.0 * d);
+            assert!((slope.dy[j] - fd).abs() < 1e-7, "s {s}: {} vs {fd}", slope.dy[j]);
+            let fd = (b.dz[j] - a.dz[j]) / (2.0 * d);
+            assert!((slope.dz[j] - fd).abs() < 1e-7, "s {s}: {} vs {fd}", slope.dz[j]);
+        }
+    }
+}
+
+#[test]
+fn sampled_rails_are_the_synthesis_at_the_grid_points_and_close_between() {
+    let p = SyntheticParams::default();
+    let direct = Synthetic::new(&p, [0.0; 4]).unwrap();
+    let mut t = TrackIrregularity::synthetic(&p, [0.0; 4]).unwrap();
+    let (mut worst, mut rms) = (0.0_f64, 0.0);
+    for n in 0..4000 {
+        let s = 200.0 + n as f64 * 0.0371;
+        let want = RailPoint::from_components(direct.components(s)[0]);
+        let got = t.under_wheels(s).unwrap()[0];
+        worst = worst.max((got.dy[0] - want.dy[0]).abs());
+        rms += want.dy[0] * want.dy[0];
+    }
+    let rms = (rms / 4000.0).sqrt();
+    // Down to 3 m wavelengths: within 0.1 % of the signal's size (the cubics' 3 m gain).
+    assert!(worst < 1e-3 * rms, "worst {worst:e} m, rms {rms:e} m");
+    let k = 2000;
+    let at_grid = t.under_wheels(k as f64 * SPACING).unwrap()[0];
+    let want = RailPoint::from_components(direct.components(k as f64 * SPACING)[0]);
+    assert!((at_grid.dy[0] - want.dy[0]).abs() < 1e-15 && (at_grid.dz[1] - want.dz[1]).abs() < 1e-15);
+}
+
+#[test]
+fn a_window_gives_the_rails_of_the_line_it_was_taken_from_to_the_bit() {
+    let offsets = [5.6, 3.1, -3.1, -5.6];
+    let mut t = TrackIrregularity::synthetic(&SyntheticParams::default(), offsets).unwrap();
+    let windows = t.windows(300.0).unwrap();
+    let ahead = (WINDOW_POINTS as f64 - 2.0 - 4.0 - 1.0) * SPACING;
+    for (i, w) in windows.iter().enumerate() {
+        for n in 0..200 {
+            // From the wheel's position on to the end of the window's preview.
+            let s = 300.0 + ahead * n as f64 / 200.0;
+            let line = t.under_wheels_with_slopes(s).unwrap()[i];
+            assert_eq!(w.at(s + offsets[i]).unwrap(), line, "wheelset {} at s {s}", i + 1);
+        }
+        let e = w.at(300.0 + offsets[i] + 3.0).unwrap_err().to_string();
+        assert!(e.contains("outside the rail window"), "{e}");
+    }
+    // Far ahead and back again: the samples are made anew, the same.
+    let back = t.under_wheels(300.0).unwrap();
+    t.under_wheels(5_000.0).unwrap();
+    assert_eq!(t.under_wheels(300.0).unwrap(), back);
+    assert!(RailWindow::at_origin(0.3).is_err());
+    assert_eq!(RailWindow::at_origin(-0.375).unwrap().first, -3);
 }
