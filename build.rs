@@ -8,7 +8,9 @@ use std::path::{Path, PathBuf};
 fn main() {
     println!("cargo:rerun-if-changed=build.rs");
     #[cfg(feature = "fmi")]
-    write_header(&PathBuf::from(std::env::var("OUT_DIR").expect("cargo sets OUT_DIR")));
+    write_header(&PathBuf::from(
+        std::env::var("OUT_DIR").expect("cargo sets OUT_DIR"),
+    ));
 }
 
 /// The C header of the exports, for the ABI test against the official fmi2Functions.h.

@@ -1,6 +1,7 @@
 //! The coupling models per evaluation: the synthetic track irregularity under the eight
-//! wheels (1024 harmonics, the FMU's default), a measured file, and the traction drive
-//! (torques and one adhesion-control step).
+//! wheels (1024 harmonics, the FMU's default; the distance advancing 0.333 m per call, 120
+//! km/h at 10 ms, so that the samples are made as they are needed), a measured file, and the
+//! traction drive (torques and one adhesion-control step).
 
 use std::hint::black_box;
 
@@ -11,7 +12,7 @@ use flexiloco::traction::{Drive, DriveParams};
 const AXLES: [f64; 4] = [5.6, 3.1, -3.1, -5.6];
 
 fn irregularity(c: &mut Criterion) {
-    let syn = TrackIrregularity::synthetic(&SyntheticParams::default(), AXLES).unwrap();
+    let mut syn = TrackIrregularity::synthetic(&SyntheticParams::default(), AXLES).unwrap();
     let mut s = 100.0;
     c.bench_function("irregularity/synthetic_1024_harmonics_8_wheels", |b| {
         b.iter(|| {
@@ -27,7 +28,7 @@ fn irregularity(c: &mut Criterion) {
         text += &format!("{x},{},{},{},{}\n", r.dy[0], r.dz[0], r.dy[1], r.dz[1]);
     }
     std::fs::write(&dir, text).unwrap();
-    let file = TrackIrregularity::measured(&dir, AXLES).unwrap();
+    let mut file = TrackIrregularity::measured(&dir, AXLES).unwrap();
     let mut s = 100.0;
     c.bench_function("irregularity/measured_40001_points_8_wheels", |b| {
         b.iter(|| {

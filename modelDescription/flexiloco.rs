@@ -13,9 +13,9 @@ use crate::contact::CreepLaw;
 use crate::fmi2::variables::{Enumeration, ModelInfo, Start, Variability, Variable};
 use crate::models::secondary_suspension::description::FORCE_MODEL;
 use crate::models::{irregularity, item_of, items, parameters, rail_window, TRACK_LENGTH};
-use crate::track::irregularity::SourceKind;
 use crate::solver::Method;
 use crate::suspension::ForceModel;
+use crate::track::irregularity::SourceKind;
 use crate::vehicle::params::VehicleParams;
 use crate::vehicle::VehicleConfig;
 

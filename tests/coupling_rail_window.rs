@@ -18,7 +18,12 @@ fn vr(vars: &[Variable], name: &str) -> u32 {
     vars.iter().find(|v| v.name == name).unwrap().vr
 }
 
-const FORCES: [&str; 4] = ["wheel[1,1].Y", "wheel[1,2].Q", "wheel[3,1].Y", "wheel[4,2].Y"];
+const FORCES: [&str; 4] = [
+    "wheel[1,1].Y",
+    "wheel[1,2].Q",
+    "wheel[3,1].Y",
+    "wheel[4,2].Y",
+];
 
 /// Steps of 10 ms for 1.5 s; per step the forces of [`FORCES`].
 fn run(mut inst: Instance, mut exchange: impl FnMut(&mut Instance, f64)) -> Vec<[f64; 4]> {
@@ -54,7 +59,11 @@ fn deviation(a: &[[f64; 4]], b: &[[f64; 4]]) -> f64 {
     for q in 0..4 {
         let mean = b.iter().map(|r| r[q]).sum::<f64>() / b.len() as f64;
         let spread = b.iter().map(|r| (r[q] - mean).abs()).fold(0.0, f64::max);
-        let err = a.iter().zip(b).map(|(x, y)| (x[q] - y[q]).abs()).fold(0.0, f64::max);
+        let err = a
+            .iter()
+            .zip(b)
+            .map(|(x, y)| (x[q] - y[q]).abs())
+            .fold(0.0, f64::max);
         worst = worst.max(err / spread);
     }
     worst
@@ -73,8 +82,13 @@ fn windows_under_a_jacobi_exchange_give_the_forces_of_the_irregularity_inside() 
     let (mut ti, _) = instance(track::TYPE.guid(), false);
     let s_in = vr(&tvars, "s");
     let lvars = (loco::TYPE.variables)();
-    let start = lvars.iter().find(|v| v.name == "track.startDistance").unwrap();
-    let Some(flexiloco::fmi2::variables::Start::Real(s0)) = start.start else { panic!() };
+    let start = lvars
+        .iter()
+        .find(|v| v.name == "track.startDistance")
+        .unwrap();
+    let Some(flexiloco::fmi2::variables::Start::Real(s0)) = start.start else {
+        panic!()
+    };
     assert_eq!(ti.set_real(&[s_in], &[s0]), Status::Ok);
     assert_eq!(ti.enter_initialization_mode(), Status::Ok);
     assert_eq!(ti.exit_initialization_mode(), Status::Ok);
@@ -90,7 +104,10 @@ fn windows_under_a_jacobi_exchange_give_the_forces_of_the_irregularity_inside() 
     let mut windows = vec![0.0; rail_window::VALUES];
     let coupled = run(
         flexiloco(|inst, vars| {
-            assert_eq!(inst.set_boolean(&[vr(vars, "rails.window")], &[true]), Status::Ok);
+            assert_eq!(
+                inst.set_boolean(&[vr(vars, "rails.window")], &[true]),
+                Status::Ok
+            );
         }),
         |inst, _| {
             // Jacobi: the track model's outputs for the distance of the previous point.
@@ -103,7 +120,10 @@ fn windows_under_a_jacobi_exchange_give_the_forces_of_the_irregularity_inside() 
         },
     );
     let d = deviation(&coupled, &reference);
-    println!("windows, Jacobi, 10 ms: largest deviation {:.2e} of the variation", d);
+    println!(
+        "windows, Jacobi, 10 ms: largest deviation {:.2e} of the variation",
+        d
+    );
     assert!(d < 1e-6, "{d}");
     // The forces do vary: the irregularity is there.
     let flat = run(flexiloco(|_, _| {}), |_, _| {});

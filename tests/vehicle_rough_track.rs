@@ -60,7 +60,7 @@ fn run(case: Case) -> (Vec<[f64; 16]>, u64, u64) {
     cfg.params.wheelset.iyy *= case.spin_inertia;
     let mut loco = Locomotive::new(cfg).unwrap();
     let axles = [5.6, 3.1, -3.1, -5.6];
-    let track = TrackIrregularity::synthetic(&SyntheticParams::default(), axles)
+    let mut track = TrackIrregularity::synthetic(&SyntheticParams::default(), axles)
         .unwrap()
         .with_fade_in(FadeIn::new(20.0 + axles[0], 50.0).unwrap());
     let (mut before, mut out) = (RailDisplacements::zero(), Vec::new());

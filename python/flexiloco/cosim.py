@@ -72,14 +72,16 @@ def runs():
 
 
 def simulate(path, master, stop, step, overrides, record=RECORD):
-    """(t, {name: array}) from `master` ("libcosim" or "fmpy"); `stop`/`step` None: the
-    default experiment's. libcosim's series start after the first step, the fmpy master's
-    at the start time: both are returned from t_1 on."""
+    """(t, {name: array}) from `master` ("libcosim", "fmpy", or "fmpy-gauss-seidel": the
+    fmpy master with a Gauss–Seidel exchange); `stop`/`step` None: the default experiment's.
+    libcosim's series start after the first step, the fmpy master's at the start time: both
+    are returned from t_1 on."""
     with ssp.read(path) as system:
         stop = system.stop if stop is None else stop
         step = system.step if step is None else step
-        if master == "fmpy":
-            t, res = ssp.run(system, stop, step, overrides, record)
+        if master in ("fmpy", "fmpy-gauss-seidel"):
+            t, res = ssp.run(system, stop, step, overrides, record,
+                             gauss_seidel=master == "fmpy-gauss-seidel")
             return t[1:], {k: v[1:] for k, v in res.items()}
     return libcosim.Execution(path, step, overrides).record(stop, record)
 

@@ -23,6 +23,10 @@ call, so that both give the same result:
    t_n to t_n+1; only when all have stepped do the connections copy outputs to inputs. Inputs
    are held over a step (no input derivatives), as in libcosim.
 
+With `gauss_seidel=True` (`--gauss-seidel`) the connections copy a component's outputs as
+soon as it has stepped, so that the components after it in the system's order step with
+them (Gauss–Seidel); libcosim has no such algorithm.
+
 Time is counted in integer nanoseconds as in libcosim: t_n = n·h_ns / 1e9 with
 h_ns = int(h·1e9), and doStep gets (t_n, t_n+1 − t_n), the same doubles libcosim passes.
 
@@ -266,11 +270,13 @@ class _Instance:
         return out
 
 
-def run(system, stop=None, step=None, overrides=None, record=None):
+def run(system, stop=None, step=None, overrides=None, record=None, gauss_seidel=False):
     """Runs `system` from its start to `stop` (default: the DefaultExperiment's) at the
     communication step `step` (default: its baseStepSize). `overrides` maps
     "component.variable" to values set after the bound ones. Returns (t, {"component.variable":
-    array}) for `record` (default: every output connector), sampled at t_0 … t_n."""
+    array}) for `record` (default: every output connector), sampled at t_0 … t_n; the
+    exchange is Jacobi, or with `gauss_seidel` Gauss–Seidel in the system's order of
+    components."""
     stop = system.stop if stop is None else stop
     step = system.step if step is None else step
     if not (math.isfinite(stop) and math.isfinite(step)):
@@ -292,14 +298,14 @@ def run(system, stop=None, step=None, overrides=None, record=None):
     try:
         for name, comp in system.components.items():
             instances[name] = _Instance(comp, work)
-        return _simulate(system, instances, values, times, record)
+        return _simulate(system, instances, values, times, record, gauss_seidel)
     finally:
         for inst in instances.values():
             inst.slave.close()
         shutil.rmtree(work, ignore_errors=True)
 
 
-def _simulate(system, instances, values, times, record):
+def _simulate(system, instances, values, times, record, gauss_seidel=False):
     pending = {}  # component -> {input: value} to set before its next call
     outputs = {name: [] for name in instances}  # output names each component reports
     for c in system.connections:
@@ -323,7 +329,11 @@ def _simulate(system, instances, values, times, record):
         pending[name] = inputs
     last = {}
 
-    def exchange(call, what):
+    def copy(connections):
+        for c in connections:
+            pending[c.end[0]][c.end[1]] = last[c.start[0]][c.start[1]]
+
+    def exchange(call, what, seidel=False):
         for name, inst in instances.items():
             try:
                 inst.set(pending[name])
@@ -333,15 +343,18 @@ def _simulate(system, instances, values, times, record):
             except FMICallException as e:
                 raise SspError(f"component {name!r}, {what}: {e}: {inst.slave.problems()}"
                                ) from None
-        for c in system.connections:
-            pending[c.end[0]][c.end[1]] = last[c.start[0]][c.start[1]]
+            if seidel:
+                copy(c for c in system.connections if c.start[0] == name)
+        if not seidel:
+            copy(system.connections)
 
     for _ in instances:
         exchange(lambda inst: None, "initialization")
     exchange(lambda inst: inst.slave.fmu.exitInitializationMode(), "exitInitializationMode")
     rows = [[last[k.partition(".")[0]][k.partition(".")[2]] for k in record]]
     for t0, t1 in zip(times[:-1], times[1:]):
-        exchange(lambda inst: inst.slave.fmu.doStep(t0, t1 - t0), f"step from t = {t0} s")
+        exchange(lambda inst: inst.slave.fmu.doStep(t0, t1 - t0), f"step from t = {t0} s",
+                 gauss_seidel)
         rows.append([last[k.partition(".")[0]][k.partition(".")[2]] for k in record])
     for inst in instances.values():
         inst.slave.fmu.terminate()
@@ -367,6 +380,8 @@ def main(argv=None):
     p.add_argument("--set", action="append", default=[], metavar="COMPONENT.NAME=VALUE",
                    help="a value set after the bound ones (a number, true or false)")
     p.add_argument("--out", default="ssp_results.csv")
+    p.add_argument("--gauss-seidel", action="store_true",
+                   help="copy a component's outputs as soon as it has stepped")
     a = p.parse_args(argv)
     overrides = {}
     for item in a.set:
@@ -375,7 +390,7 @@ def main(argv=None):
             p.error(f"--set {item!r}: expected COMPONENT.NAME=VALUE")
         overrides[key] = _value(text, item, p)
     with read(a.system) as system:
-        t, res = run(system, a.stop, a.step, overrides)
+        t, res = run(system, a.stop, a.step, overrides, gauss_seidel=a.gauss_seidel)
     names = list(res)
     table = np.column_stack([t] + [res[n] for n in names])
     # Quoted header: the variable names hold commas (wheel[1,2].Y).

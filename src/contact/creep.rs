@@ -9,9 +9,9 @@
 //! (Kalker's simplified theory on a fixed grid) is about 100× slower.
 
 use super::creepage::CreepInput;
-use crate::catalogue::{choose, Choice};
 use super::fastsim::fastsim;
 use super::polach::{polach, polach_added_spin, PolachParams};
+use crate::catalogue::{choose, Choice};
 
 /// Which creep law computes the tangential forces.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -25,11 +25,15 @@ impl Description {
     pub fn of(info: &ModelInfo, vars: &[Variable]) -> Result<Self, String> {
         let id = info.model_identifier;
         check_table(vars).map_err(|e| format!("{id}: {e}"))?;
-        if let Some(v) = vars
-            .iter()
-            .find(|v| v.unit().is_some_and(|u| !UNITS.iter().any(|(n, _)| *n == u)))
-        {
-            return Err(format!("{id}: variable {:?}: unit {:?} is not in fmi2::units", v.name, v.unit()));
+        if let Some(v) = vars.iter().find(|v| {
+            v.unit()
+                .is_some_and(|u| !UNITS.iter().any(|(n, _)| *n == u))
+        }) {
+            return Err(format!(
+                "{id}: variable {:?}: unit {:?} is not in fmi2::units",
+                v.name,
+                v.unit()
+            ));
         }
         let draft = xml(info, vars, GUID_PLACEHOLDER);
         let guid = guid_of(&draft);
@@ -161,7 +165,10 @@ fn unit_definitions(w: &mut Xml, vars: &[Variable]) {
     }
     element(w, "UnitDefinitions", vec![], |w| {
         // Sorted by name; `Description::of` refused units missing from `UNITS`.
-        for (name, exps) in used.iter().filter_map(|u| UNITS.iter().find(|(n, _)| n == u)) {
+        for (name, exps) in used
+            .iter()
+            .filter_map(|u| UNITS.iter().find(|(n, _)| n == u))
+        {
             let base: Attrs = BASE_UNITS
                 .iter()
                 .zip(exps)
@@ -343,4 +350,3 @@ fn model_structure(w: &mut Xml, vars: &[Variable]) {
         }
     });
 }
-

@@ -234,10 +234,12 @@ pub struct ModelInfo {
 impl ModelInfo {
     /// The entry of [`ModelInfo::held_inputs`] that holds the input `name`, if any.
     pub fn held(&self, name: &str) -> Option<&(&'static str, &'static str)> {
-        self.held_inputs.iter().find(|(n, _)| match n.strip_suffix('*') {
-            Some(prefix) => name.starts_with(prefix),
-            None => *n == name,
-        })
+        self.held_inputs
+            .iter()
+            .find(|(n, _)| match n.strip_suffix('*') {
+                Some(prefix) => name.starts_with(prefix),
+                None => *n == name,
+            })
     }
 }
 

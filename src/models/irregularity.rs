@@ -105,7 +105,8 @@ pub fn build(
             let path = resources
                 .resolve(file)
                 .map_err(|e| format!("{}: {e}", name("file")))?;
-            TrackIrregularity::measured(&path, offsets).map_err(|e| format!("{}: {e}", name("file")))?
+            TrackIrregularity::measured(&path, offsets)
+                .map_err(|e| format!("{}: {e}", name("file")))?
         }
         SourceKind::Synthetic => {
             let count = |n: &str| -> Result<u64, String> {

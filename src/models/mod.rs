@@ -61,7 +61,10 @@ pub fn chosen<T: Copy>(p: &Named, name: &str, choices: &[Choice<T>]) -> Result<T
 
 /// The item (1, 2, …) of `value` among `choices`, for a start value.
 pub fn item_of<T: Copy + PartialEq>(choices: &[Choice<T>], value: T) -> i32 {
-    (1..).zip(choices).find(|(_, c)| c.value == value).map_or(0, |(k, _)| k)
+    (1..)
+        .zip(choices)
+        .find(|(_, c)| c.value == value)
+        .map_or(0, |(k, _)| k)
 }
 
 /// The parameter rows of a catalogued set, numbered from the value reference `first`: start
@@ -84,7 +87,11 @@ pub fn parameter_named<C: Catalogue>(set: &C, name: &str, vr: u32) -> Variable {
 /// # Panics
 /// If `set` has no parameter `name` (a fault of a variable table, caught by its tests).
 pub fn catalogued<C: Catalogue>(set: &C, name: &str) -> (&'static ParamInfo, f64) {
-    match set.entries().into_iter().find(|(info, _)| info.name == name) {
+    match set
+        .entries()
+        .into_iter()
+        .find(|(info, _)| info.name == name)
+    {
         Some(entry) => entry,
         None => panic!("{name} is not in the catalogue"),
     }

@@ -32,7 +32,10 @@ pub fn variables() -> Vec<(String, &'static str, String)> {
             ),
         ));
         for (j, side) in [(1, "right"), (2, "left")] {
-            for (q, what) in [("dy", "lateral (track y, to the left)"), ("dz", "vertical (track z, up)")] {
+            for (q, what) in [
+                ("dy", "lateral (track y, to the left)"),
+                ("dz", "vertical (track z, up)"),
+            ] {
                 for k in 1..=WINDOW_POINTS {
                     v.push((
                         format!("railWindow[{i},{j}].{q}[{k}]"),

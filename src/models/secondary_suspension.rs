@@ -128,7 +128,10 @@ mod tests {
     fn start_values_are_the_library_defaults() {
         let vars = description::variables();
         check_table(&vars).unwrap();
-        assert_eq!(params(&Values::start(&vars)).unwrap(), SecondaryParams::default());
+        assert_eq!(
+            params(&Values::start(&vars)).unwrap(),
+            SecondaryParams::default()
+        );
     }
 
     #[test]

@@ -6,8 +6,8 @@ use super::layout::{st_wheelset, STATES, WHEELSETS};
 use super::model::{check_speed, Model};
 use super::outputs::Outputs;
 use super::rails::RailsAlong;
-use crate::track::irregularity::RailWindow;
 use crate::solver::{Integrator, SolveError, SolverState, Stats};
+use crate::track::irregularity::RailWindow;
 use crate::track::{RailDisplacements, WheelSide};
 
 /// Inputs and time reference of the model, plain data.
@@ -156,9 +156,12 @@ impl Locomotive {
     /// agree with the present ones where both hold samples describe the same rails: the
     /// integrator keeps what it has evaluated (a step past the current time stays valid).
     pub fn set_rail_windows(&mut self, windows: [RailWindow; WHEELSETS]) {
-        let same = self.ig.system().along.windows.is_some_and(|old| {
-            old.iter().zip(&windows).all(|(a, b)| a.agrees_with(b))
-        });
+        let same = self
+            .ig
+            .system()
+            .along
+            .windows
+            .is_some_and(|old| old.iter().zip(&windows).all(|(a, b)| a.agrees_with(b)));
         let m = if same {
             self.ig.system_mut_keeping_evaluations()
         } else {
@@ -172,6 +175,14 @@ impl Locomotive {
     pub fn wheelset_positions(&self) -> [f64; WHEELSETS] {
         let x = self.ig.system().stations.x;
         core::array::from_fn(|i| x[st_wheelset(i)])
+    }
+
+    /// Where each wheelset reads the rails along the track now \[m\]: the frame's distance
+    /// plus [`Locomotive::wheelset_positions`].
+    pub fn wheelset_distances(&self) -> [f64; WHEELSETS] {
+        let m = self.ig.system();
+        let s = m.distance(self.ig.t());
+        self.wheelset_positions().map(|x| s + x)
     }
 
     /// Integrates to time `t` \[s\] and refreshes the outputs. On an error the model stays at

@@ -29,7 +29,7 @@ typedef void *Library;
 #include "fmi2Functions.h"
 #include "flexiloco_fmi2.h"
 
-#define MAX_ARGS 64
+#define MAX_ARGS 1024
 
 static int errors_logged = 0;
 static char last_message[2048];

@@ -13,11 +13,19 @@ import pytest
 from fmpy import read_model_description
 
 from conftest import ROOT, Slave, fmu_path
-from flexiloco import cosim, libcosim, ssp
+from flexiloco import cosim, coupling_accuracy, libcosim, ssp
 
 G = 9.80665
 MASS = 90e3  # kg, the default vehicle (FlexiLoco's documentation)
 FLAT = {**cosim.CURVE, "track.scale": 0.0}
+
+
+def ssp_points(archive):
+    """FlexiLocoOnTrackPoints.ssp beside the archive (`cargo xtask ssp` writes both)."""
+    path = pathlib.Path(archive).with_name("FlexiLocoOnTrackPoints.ssp")
+    if not path.is_file():
+        pytest.skip(f"{path} is missing (run `cargo xtask ssp --dev`)")
+    return path
 
 
 @pytest.fixture(scope="module")
@@ -119,8 +127,8 @@ def test_libcosim_runs_the_archive_to_the_end_on_the_designed_track(archive):
 def test_libcosim_runs_the_archive_to_the_end(archive):
     """The default experiment as written: 1 km of high-level irregularities at 120 km/h.
     TrackIrregularity's run-in lets the vehicle start in its equilibrium on the designed
-    track; FlexiLoco's rails.ramp moves the held rail inputs linearly over each step, and the
-    contact sees the rails' velocity (without either a wheel lifted off)."""
+    track; FlexiLoco reads the rails from TrackIrregularity's windows at every evaluation, and
+    the contact sees the rails' velocity (without either a wheel lifted off)."""
     code, err = run_in_libcosim(archive, {})
     assert code == 0, err[-2000:]
 
@@ -193,3 +201,26 @@ def test_full_demand_forces_do_not_depend_on_the_communication_step(archive, cur
     with pytest.raises(Exception, match="lift-off"):
         cosim.simulate(archive, "fmpy", stop, 0.01,
                        {**overrides, "drive.adhesion.slipBand": 0.0})
+
+
+@pytest.mark.parametrize("master", [
+    pytest.param("libcosim", marks=pytest.mark.skipif(not libcosim.AVAILABLE,
+                                                      reason="libcosimpy is not installed")),
+    "fmpy-gauss-seidel",
+])
+def test_rail_windows_give_the_forces_of_the_irregularity_inside(archive, master):
+    """The system as written (TrackIrregularity's rail windows) at its own 10 ms step under
+    libcosim's Jacobi exchange and a Gauss–Seidel master: the wheel forces are those of
+    FlexiLoco alone with the same irregularity inside (relative 1e-9 of each force's
+    largest value), while the rails under the wheels at the communication points are tens
+    of per cent off (measured by `cargo xtask cosim --accuracy`)."""
+    stop, fmu = 3.0, fmu_path("FlexiLoco")
+    tr, want = coupling_accuracy.reference(fmu, archive, 0.01, stop)
+    t, got = coupling_accuracy.coupled(archive, master, 0.01, stop)
+    _, points = coupling_accuracy.coupled(str(ssp_points(archive)), master, 0.01, stop)
+    np.testing.assert_allclose(t, tr)
+    for n in coupling_accuracy.FORCES:
+        scale = np.max(np.abs(want[n]))
+        assert np.max(np.abs(got[n] - want[n])) <= 1e-9 * scale, n
+    dev = coupling_accuracy.deviation(t, points, want, "Y")
+    assert dev > 0.1, dev

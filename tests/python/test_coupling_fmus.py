@@ -35,7 +35,9 @@ def test_validate_and_connect_name_to_name(track_fmu, drive_fmu):
     assert validate_fmu(drive_fmu) == []
     loco = fmu_path("FlexiLoco")
     loco_in, loco_out = names(loco, "input"), names(loco, "output")
-    assert set(RAILS) == names(track_fmu, "output") and set(RAILS) <= loco_in
+    windows = {n for n in names(track_fmu, "output") if n.startswith("railWindow[")}
+    assert set(RAILS) | windows == names(track_fmu, "output") and set(RAILS) <= loco_in
+    assert len(windows) == 4 * (1 + 4 * 24) and windows <= loco_in
     assert "s" in loco_out and names(track_fmu, "input") == {"s"}
     torques = {f"wheelset[{i}].torque" for i in range(1, 5)}
     omegas = {f"wheelset[{i}].omega" for i in range(1, 5)}

@@ -17,6 +17,11 @@ use crate::{env, fmu, ssp, Result};
 /// With --bench: the real-time factor of the coupled system in libcosim on one core at 10 ms
 /// and 1 ms communication steps, beside libcosim's own cost per step on the trivial
 /// LinearOscillator FMU (xtask/python/cosim_bench.py).
+///
+/// With --accuracy: the wheel forces of the system against FlexiLoco with the same
+/// irregularity inside, for communication steps of 0.5 … 10 ms, both masters (libcosim, the
+/// fmpy master with a Gauss–Seidel exchange) and both couplings (rail windows, rails under the
+/// wheels): target/cosim/accuracy.md (python/flexiloco/coupling_accuracy.py).
 #[derive(clap::Args, Debug)]
 pub struct Args {
     /// The co-simulation master (flexiloco.cosim's default: libcosim).
@@ -26,8 +31,11 @@ pub struct Args {
     #[arg(long, value_name = "H", value_parser = positive, allow_negative_numbers = true)]
     pub step: Option<f64>,
     /// The real-time factor instead of the runs.
-    #[arg(long, conflicts_with_all = ["master", "step"])]
+    #[arg(long, conflicts_with_all = ["master", "step", "accuracy"])]
     pub bench: bool,
+    /// The coupling accuracy over the communication step instead of the runs.
+    #[arg(long, conflicts_with_all = ["master", "step"])]
+    pub accuracy: bool,
 }
 
 pub fn run(a: Args) -> Result<()> {
@@ -48,6 +56,17 @@ pub fn run(a: Args) -> Result<()> {
         );
     }
     let out = env::root().join("target/cosim");
+    if a.accuracy {
+        return env::run(
+            Command::new(py)
+                .args(["-m", "flexiloco.coupling_accuracy"])
+                .arg(&archive)
+                .arg(ssp::points(&archive))
+                .arg(fmus.join("FlexiLoco.fmu"))
+                .arg("--out")
+                .arg(&out),
+        );
+    }
     // A failed run still leaves the others' results, drawn before the failure is returned.
     let ran = env::run(
         Command::new(py)

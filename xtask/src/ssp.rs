@@ -11,11 +11,14 @@ use std::path::{Path, PathBuf};
 use zip::write::SimpleFileOptions;
 
 use crate::{env, fmu, Result};
+use system::Coupling;
 
 /// The SSP 1.0 system FlexiLocoOnTrack (track, locomotive, traction drive).
 ///
-/// Builds the FMUs and writes the SSP 1.0 archive target/ssp/FlexiLocoOnTrack.ssp:
-/// SystemStructure.ssd and the three FMUs under resources/.
+/// Builds the FMUs and writes the SSP 1.0 archives target/ssp/FlexiLocoOnTrack.ssp (the
+/// track model hands FlexiLoco rail windows) and FlexiLocoOnTrackPoints.ssp (the rails under
+/// the wheels at the communication points): SystemStructure.ssd and the three FMUs under
+/// resources/.
 #[derive(clap::Args, Debug)]
 pub struct Args {
     /// The FMUs of the dev profile, the archive in target/ssp-dev/.
@@ -27,13 +30,25 @@ pub fn run(a: Args) -> Result<()> {
     let fmus = fmu::build(a.dev)?;
     let path = write(&fmus, a.dev)?;
     println!("wrote {}", path.display());
+    println!("wrote {}", points(&path).display());
     Ok(())
 }
 
-/// Writes FlexiLocoOnTrack.ssp from the FMUs in `fmus` into `target/ssp` (`target/ssp-dev`
-/// when `dev`); returns its path.
+/// FlexiLocoOnTrackPoints.ssp beside the FlexiLocoOnTrack.ssp at `path`.
+pub fn points(path: &Path) -> PathBuf {
+    path.with_file_name("FlexiLocoOnTrackPoints.ssp")
+}
+
+/// Writes FlexiLocoOnTrack.ssp and FlexiLocoOnTrackPoints.ssp from the FMUs in `fmus` into
+/// `target/ssp` (`target/ssp-dev` when `dev`); returns the path of the first.
 pub fn write(fmus: &Path, dev: bool) -> Result<PathBuf> {
-    let system = system::flexiloco_on_track()?;
+    let path = write_one(fmus, dev, Coupling::Window)?;
+    write_one(fmus, dev, Coupling::Points)?;
+    Ok(path)
+}
+
+fn write_one(fmus: &Path, dev: bool, coupling: Coupling) -> Result<PathBuf> {
+    let system = system::flexiloco_on_track(coupling)?;
     let ssd = system.ssd()?;
     let out = env::root().join(if dev { "target/ssp-dev" } else { "target/ssp" });
     std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;

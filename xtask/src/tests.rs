@@ -67,6 +67,11 @@ fn bad_and_missing_values_are_usage_errors() {
             &["--bench", "--step", "1e-3"],
             ErrorKind::ArgumentConflict,
         ),
+        (
+            "cosim",
+            &["--accuracy", "--bench"],
+            ErrorKind::ArgumentConflict,
+        ),
         ("stability", &["--top", "fast"], ErrorKind::ValueValidation),
         (
             "stability",
@@ -123,6 +128,7 @@ fn one_valid_invocation_per_command() {
         (Some("fmpy"), Some(1e-3), false)
     );
     assert!(matches!(ok("cosim", &["--bench"]), Command::Cosim(a) if a.bench));
+    assert!(matches!(ok("cosim", &["--accuracy"]), Command::Cosim(a) if a.accuracy && !a.bench));
     let Command::Stability(a) = ok(
         "stability",
         &[

@@ -95,6 +95,7 @@ fn build(values: &Values, resources: &Resources) -> Result<Box<dyn Model>, Strin
         state: OnceCell::new(),
         omega_at: description::omega() as usize,
         window,
+        stepped: false,
     };
     me.apply_inputs(values)?;
     me.ramp_from = (me.held.dy, me.held.dz);
@@ -150,6 +151,8 @@ struct Loco {
     /// With `rails.window`: the value reference of `railWindow[1].s0` and the windows last
     /// handed to the locomotive.
     window: Option<(usize, [RailWindow; WHEELSETS])>,
+    /// Whether a step has been taken (the rail windows must cover the wheels from then on).
+    stepped: bool,
 }
 
 impl Loco {
@@ -157,7 +160,14 @@ impl Loco {
         if let Some((at, held)) = &mut self.window {
             let mut now = *held;
             rail_window::read(&values.real[*at..*at + rail_window::VALUES], &mut now)?;
-            if now != *held {
+            // Before the first step a master's exchange may still hand the windows of the
+            // track model's start value: until they cover the wheels, the wheels stand on
+            // the designed track (from the first step on they must cover them).
+            let covered = || {
+                let x = self.loco.wheelset_distances();
+                now.iter().zip(x).all(|(w, x)| w.at(x).is_ok())
+            };
+            if now != *held && (self.stepped || covered()) {
                 *held = now;
                 self.loco.set_rail_windows(now);
             }
@@ -312,6 +322,7 @@ impl Model for Loco {
         h: f64,
     ) -> Result<(), StepError> {
         let t = self.loco.time() + h;
+        self.stepped = true;
         self.advance(values, rates, t)
     }
 

@@ -61,7 +61,12 @@ fn every_catalogued_parameter_is_a_table_row_bound_by_its_name() {
     for (info, value) in entries {
         let v = vars.iter().find(|v| v.name == info.name).unwrap();
         assert_eq!(v.unit(), Some(info.unit), "{}", info.name);
-        assert_eq!((v.min, v.max), (Some(info.min), Some(info.max)), "{}", info.name);
+        assert_eq!(
+            (v.min, v.max),
+            (Some(info.min), Some(info.max)),
+            "{}",
+            info.name
+        );
         assert_eq!(v.start, Some(Start::Real(value)), "{}", info.name);
         assert_eq!(v.description, info.doc, "{}", info.name);
         // A value of its own, inside the range, reaches the configuration under this name.
@@ -69,7 +74,10 @@ fn every_catalogued_parameter_is_a_table_row_bound_by_its_name() {
         let mut values = Values::start(&vars);
         values.real[v.vr as usize] = x;
         let cfg = config(&values).unwrap();
-        let got = cfg.params.get(info.name).or_else(|_| cfg.secondary.get(info.name));
+        let got = cfg
+            .params
+            .get(info.name)
+            .or_else(|_| cfg.secondary.get(info.name));
         assert_eq!(got, Ok(x), "{}", info.name);
     }
 }
@@ -77,11 +85,18 @@ fn every_catalogued_parameter_is_a_table_row_bound_by_its_name() {
 #[test]
 fn an_enumeration_value_that_is_no_item_is_refused_by_name() {
     let vars = description::variables();
-    for (name, bad) in [("pad.model", 3), ("contact.creepLaw", 0), ("solver.method", 5)] {
+    for (name, bad) in [
+        ("pad.model", 3),
+        ("contact.creepLaw", 0),
+        ("solver.method", 5),
+    ] {
         let mut values = Values::start(&vars);
         values.integer[at(&vars, name)] = bad;
         let e = config(&values).unwrap_err();
-        assert!(e.starts_with(&format!("{name} = {bad}: must be one of 1 = ")), "{e}");
+        assert!(
+            e.starts_with(&format!("{name} = {bad}: must be one of 1 = ")),
+            "{e}"
+        );
     }
 }
 
@@ -96,7 +111,14 @@ fn the_rails_a_wheel_sees_are_track_irregularitys_outputs_at_the_same_s() {
     let mut loco = Locomotive::new(config(&values).unwrap()).unwrap();
     let start = p.real("track.startDistance").unwrap();
     let offsets = loco.wheelset_positions();
-    let track = irregularity::build(&p, "irregularity.", SourceKind::Synthetic, offsets, start, &Resources(None));
+    let track = irregularity::build(
+        &p,
+        "irregularity.",
+        SourceKind::Synthetic,
+        offsets,
+        start,
+        &Resources(None),
+    );
     loco.rails_along_mut().irregularity = Some(track.unwrap());
     // TrackIrregularity with the same seed, its run-in from the same start.
     let tvars = ti::description::variables();
@@ -112,7 +134,10 @@ fn the_rails_a_wheel_sees_are_track_irregularitys_outputs_at_the_same_s() {
             for j in 0..2 {
                 let dy = tv.real[ti::description::vr::RAIL_DY as usize + 2 * i + j];
                 let dz = tv.real[ti::description::vr::RAIL_DZ as usize + 2 * i + j];
-                assert!((r.dy[j] - dy).abs() <= 1e-12 && (r.dz[j] - dz).abs() <= 1e-12, "s {s}, wheel {i},{j}");
+                assert!(
+                    (r.dy[j] - dy).abs() <= 1e-12 && (r.dz[j] - dz).abs() <= 1e-12,
+                    "s {s}, wheel {i},{j}"
+                );
             }
         }
     }

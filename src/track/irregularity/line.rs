@@ -114,8 +114,11 @@ impl RailLine {
             }
         };
         if let Some(f) = &self.fade_in {
+            // The cubics at x reach two samples ahead: the samples' run-in begins two
+            // intervals after its start, so that up to the start the rails are exactly the
+            // designed track's.
             for (j, o) in out.iter_mut().enumerate() {
-                let w = f.weight((k + j as i64) as f64 * SPACING);
+                let w = f.weight((k + j as i64 - 2) as f64 * SPACING);
                 *o = o.map(|v| w * v);
             }
         }

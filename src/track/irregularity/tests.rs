@@ -168,13 +168,15 @@ fn fade_in_is_zero_before_its_start_full_after_and_half_at_its_middle() {
     let mut t = TrackIrregularity::synthetic(&SyntheticParams::default(), offsets)
         .unwrap()
         .with_fade_in(fade);
-    // Wheelset 1 at track position s + 5.6: before 100 m nothing, at 120 m half (cos ramp:
-    // ½(1 − cos(π/2)) = ½), from 140 m the track as it is; the others by their offsets.
+    // Wheelset 1 at track position s + 5.6. The samples' ramp lags the run-in by two grid
+    // intervals (0.25 m), so that the cubics are zero up to its start: nothing up to 100 m,
+    // half at the sample 120.25 m (cos ramp: ½(1 − cos(π/2)) = ½), the track as it is from
+    // the sample 140.25 m on; the others by their offsets.
     for (s, i, w) in [
         (94.4, 0, 0.0),
-        (114.4, 0, 0.5),
-        (134.4, 0, 1.0),
-        (125.6, 3, 0.5),
+        (114.65, 0, 0.5),
+        (134.65, 0, 1.0),
+        (125.85, 3, 0.5),
     ] {
         let (got, want) = (
             t.under_wheels(s).unwrap()[i],
@@ -352,7 +354,10 @@ fn the_cubics_keep_a_sine_as_their_frequency_response_says() {
         for j in 0..12 {
             let x = (j as f64 + 0.5) * SPACING;
             let (r, _) = w.at(x).unwrap();
-            assert!((r.dy[0] - gain * (k * x).sin()).abs() < 1e-12, "λ {wavelength}, x {x}");
+            assert!(
+                (r.dy[0] - gain * (k * x).sin()).abs() < 1e-12,
+                "λ {wavelength}, x {x}"
+            );
         }
         if wavelength == 1.0 {
             assert!((gain - 0.9916).abs() < 1e-4, "{gain}");
@@ -372,12 +377,23 @@ fn the_slope_is_the_derivative_of_the_rails() {
     for s in [100.03, 250.5, 731.2] {
         let (_, slope) = t.under_wheels_with_slopes(s).unwrap()[0];
         let d = 1e-6;
-        let (a, b) = (t.under_wheels(s - d).unwrap()[0], t.under_wheels(s + d).unwrap()[0]);
+        let (a, b) = (
+            t.under_wheels(s - d).unwrap()[0],
+            t.under_wheels(s + d).unwrap()[0],
+        );
         for j in 0..2 {
             let fd = (b.dy[j] - a.dy[j]) / (2.0 * d);
-            assert!((slope.dy[j] - fd).abs() < 1e-7, "s {s}: {} vs {fd}", slope.dy[j]);
+            assert!(
+                (slope.dy[j] - fd).abs() < 1e-7,
+                "s {s}: {} vs {fd}",
+                slope.dy[j]
+            );
             let fd = (b.dz[j] - a.dz[j]) / (2.0 * d);
-            assert!((slope.dz[j] - fd).abs() < 1e-7, "s {s}: {} vs {fd}", slope.dz[j]);
+            assert!(
+                (slope.dz[j] - fd).abs() < 1e-7,
+                "s {s}: {} vs {fd}",
+                slope.dz[j]
+            );
         }
     }
 }
@@ -401,7 +417,9 @@ fn sampled_rails_are_the_synthesis_at_the_grid_points_and_close_between() {
     let k = 2000;
     let at_grid = t.under_wheels(k as f64 * SPACING).unwrap()[0];
     let want = RailPoint::from_components(direct.components(k as f64 * SPACING)[0]);
-    assert!((at_grid.dy[0] - want.dy[0]).abs() < 1e-15 && (at_grid.dz[1] - want.dz[1]).abs() < 1e-15);
+    assert!(
+        (at_grid.dy[0] - want.dy[0]).abs() < 1e-15 && (at_grid.dz[1] - want.dz[1]).abs() < 1e-15
+    );
 }
 
 #[test]
@@ -415,7 +433,12 @@ fn a_window_gives_the_rails_of_the_line_it_was_taken_from_to_the_bit() {
             // From the wheel's position on to the end of the window's preview.
             let s = 300.0 + ahead * n as f64 / 200.0;
             let line = t.under_wheels_with_slopes(s).unwrap()[i];
-            assert_eq!(w.at(s + offsets[i]).unwrap(), line, "wheelset {} at s {s}", i + 1);
+            assert_eq!(
+                w.at(s + offsets[i]).unwrap(),
+                line,
+                "wheelset {} at s {s}",
+                i + 1
+            );
         }
         let e = w.at(300.0 + offsets[i] + 3.0).unwrap_err().to_string();
         assert!(e.contains("outside the rail window"), "{e}");

@@ -1,10 +1,16 @@
 //! The system FlexiLocoOnTrack: the locomotive (FlexiLoco) on a track model
 //! (TrackIrregularity) with its traction drive (TractionDrive), connected name to name:
 //!
-//! * TrackIrregularity `rail[i,j].dy`, `rail[i,j].dz` → FlexiLoco inputs of the same names;
-//!   FlexiLoco `s` → TrackIrregularity `s`;
+//! * TrackIrregularity's rail windows `railWindow[i].s0`, `railWindow[i,j].dy[k]`,
+//!   `railWindow[i,j].dz[k]` → FlexiLoco inputs of the same names (FlexiLoco's
+//!   `rails.window = true`: it reads the rails from them at each wheel's position at every
+//!   evaluation); FlexiLoco `s` → TrackIrregularity `s`;
 //! * TractionDrive `wheelset[i].torque` → FlexiLoco; FlexiLoco `wheelset[i].omega` →
 //!   TractionDrive.
+//!
+//! FlexiLocoOnTrackPoints is the same system coupled through the rails under the wheels at
+//! the communication points instead (`rail[i,j].dy`, `rail[i,j].dz`, with `rails.ramp`), for
+//! track models that can only give those.
 //!
 //! The speed `v` is an input of both FlexiLoco and TractionDrive and comes from no other
 //! component: the system's one speed value is bound to both inputs (the same number in both
@@ -15,7 +21,7 @@
 //! with the high-level irregularities (ERRI B176, seed 1), coasting, communication step 10 ms.
 
 use flexiloco::fmi2::model::ModelType;
-use flexiloco::models::MODELS;
+use flexiloco::models::{rail_window, MODELS};
 
 use super::ssd::{Component, Connection, System, Value};
 use crate::Result;
@@ -56,15 +62,33 @@ fn wheels() -> impl Iterator<Item = (usize, usize)> {
     (1..=WHEELSETS).flat_map(|i| (1..=2).map(move |j| (i, j)))
 }
 
+/// How the track model hands FlexiLoco the rails.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Coupling {
+    /// Rail windows along the track (FlexiLocoOnTrack).
+    Window,
+    /// The rails under the wheels at the communication points (FlexiLocoOnTrackPoints).
+    Points,
+}
+
 /// Every connection of the system.
-pub fn connections() -> Vec<Connection> {
+pub fn connections(coupling: Coupling) -> Vec<Connection> {
     let link = |from: &'static str, out: String, to: &'static str, inp: String| Connection {
         start: (from, out),
         end: (to, inp),
     };
     let same = |from, to, name: String| link(from, name.clone(), to, name);
-    let mut c: Vec<Connection> = wheels()
-        .flat_map(|(i, j)| ["dy", "dz"].map(|q| format!("rail[{i},{j}].{q}")))
+    let rails: Vec<String> = match coupling {
+        Coupling::Window => rail_window::variables()
+            .into_iter()
+            .map(|(n, ..)| n)
+            .collect(),
+        Coupling::Points => wheels()
+            .flat_map(|(i, j)| ["dy", "dz"].map(|q| format!("rail[{i},{j}].{q}")))
+            .collect(),
+    };
+    let mut c: Vec<Connection> = rails
+        .into_iter()
         .map(|n| same("track", "loco", n))
         .collect();
     c.push(same("loco", "track", "s".into()));
@@ -75,8 +99,9 @@ pub fn connections() -> Vec<Connection> {
     c
 }
 
-/// FlexiLocoOnTrack with its default experiment.
-pub fn flexiloco_on_track() -> Result<System> {
+/// FlexiLocoOnTrack (or, coupled through points, FlexiLocoOnTrackPoints) with its default
+/// experiment.
+pub fn flexiloco_on_track(coupling: Coupling) -> Result<System> {
     let stop = RUN_LENGTH / SPEED;
     let loco = Component {
         name: "loco",
@@ -88,9 +113,12 @@ pub fn flexiloco_on_track() -> Result<System> {
             real("track.startDistance", START_DISTANCE),
             // The variant the system is about: coils on tilting pads.
             ("pads.enabled".into(), Value::Boolean(true)),
-            // No master here gives input derivatives: the rails move linearly over each
-            // step (first-order hold) instead of in stairs the stiff contact would ring on.
-            ("rails.ramp".into(), Value::Boolean(true)),
+            match coupling {
+                Coupling::Window => ("rails.window".into(), Value::Boolean(true)),
+                // No master here gives input derivatives: the rails move linearly over each
+                // step (first-order hold) instead of in stairs the stiff contact would ring on.
+                Coupling::Points => ("rails.ramp".into(), Value::Boolean(true)),
+            },
         ],
     };
     // The synthetic ERRI B176 high level is TrackIrregularity's default `source` and
@@ -105,11 +133,21 @@ pub fn flexiloco_on_track() -> Result<System> {
         model: model("TractionDrive")?,
         parameters: vec![real("v", SPEED), real("demand", 0.0)],
     };
+    let (name, description) = match coupling {
+        Coupling::Window => (
+            "FlexiLocoOnTrack",
+            "FlexiLoco on a track with irregularities, driven by its traction drive",
+        ),
+        Coupling::Points => (
+            "FlexiLocoOnTrackPoints",
+            "FlexiLoco on a track with irregularities given under the wheels, driven by its traction drive",
+        ),
+    };
     Ok(System {
-        name: "FlexiLocoOnTrack",
-        description: "FlexiLoco on a track with irregularities, driven by its traction drive",
+        name,
+        description,
         components: vec![track, loco, drive],
-        connections: connections(),
+        connections: connections(coupling),
         start_time: 0.0,
         stop_time: stop,
         step: STEP,
