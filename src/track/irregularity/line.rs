@@ -125,10 +125,11 @@ impl RailLine {
         Ok(out)
     }
 
-    /// Makes the samples `lo` … `hi` present.
+    /// Makes the samples `lo` … `hi` present: on from the present ones (through a gap
+    /// shorter than the samples kept), or anew from `lo`.
     fn ensure(&mut self, lo: i64, hi: i64) -> Result<(), IrregularityError> {
         let end = self.first + self.samples.len() as i64;
-        if self.samples.is_empty() || lo < self.first || lo > end {
+        if self.samples.is_empty() || lo < self.first || lo > end + KEPT as i64 {
             let start = lo.div_euclid(BLOCK as i64) * BLOCK as i64;
             self.samples.clear();
             self.first = start;
