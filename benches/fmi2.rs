@@ -10,12 +10,18 @@ use flexiloco::fmi2::instance::Instance;
 use flexiloco::fmi2::variables::Causality;
 use flexiloco::models::{linear_oscillator, secondary_suspension, track_irregularity, MODELS};
 
-fn round_trip(c: &mut Criterion, name: &str, guid: &str) {
+/// An instance of the model `guid`, initialized.
+fn initialized(guid: &str) -> Instance {
     let mut inst = Instance::new(MODELS, guid, None, None, false)
         .map_err(|(_, e)| e)
         .unwrap();
     inst.enter_initialization_mode();
     inst.exit_initialization_mode();
+    inst
+}
+
+fn round_trip(c: &mut Criterion, name: &str, guid: &str) {
+    let mut inst = initialized(guid);
     let inputs = inst.model_type().reals(Causality::Input);
     let outputs = inst.model_type().reals(Causality::Output);
     let mut values = vec![0.0; inputs.len()];
@@ -37,12 +43,7 @@ fn round_trip(c: &mut Criterion, name: &str, guid: &str) {
 /// TrackIrregularity with its distance advancing 0.333 m per step (120 km/h at 10 ms): the
 /// rails under the wheels and the four rail windows, 404 outputs.
 fn track(c: &mut Criterion) {
-    let guid = track_irregularity::TYPE.guid();
-    let mut inst = Instance::new(MODELS, guid, None, None, false)
-        .map_err(|(_, e)| e)
-        .unwrap();
-    inst.enter_initialization_mode();
-    inst.exit_initialization_mode();
+    let mut inst = initialized(track_irregularity::TYPE.guid());
     let outputs = inst.model_type().reals(Causality::Output);
     let mut out = vec![0.0; outputs.len()];
     let s = [track_irregularity::description::vr::S];

@@ -330,7 +330,7 @@ pub fn variables() -> Vec<Variable> {
             .parameter(Variability::Fixed, Start::String(""))
             .describe("k_Δ table: empty = physics (eq. 3), else a file in resources/ or an absolute path"),
     ]);
-    v.extend(irregularity::rows("irregularity.", &irregularity_vrs(), &IRREGULARITY_SOURCE, 1));
+    v.extend(irregularity::rows("irregularity.", &irregularity_vrs(), &IRREGULARITY_SOURCE));
     v.push(Variable::boolean("rails.window", vr::RAILS_WINDOW)
         .parameter(Variability::Fixed, Start::Boolean(false))
         .describe("true: the rails under each wheel also include the railWindow inputs, read at the wheel's own position at every evaluation (connect them to a track model's windows, e.g. TrackIrregularity's)"));

@@ -89,7 +89,7 @@ pub fn variables() -> Vec<Variable> {
         integer: [vr::SOURCE, vr::SPECTRUM, vr::QUALITY, vr::SEED, vr::HARMONICS],
         file: vr::FILE,
     };
-    let mut rows = irregularity::rows("", &vrs, &SOURCE, 1).into_iter();
+    let mut rows = irregularity::rows("", &vrs, &SOURCE).into_iter();
     v.extend(rows.by_ref().take(3));
     // Axle positions within the length of the longest vehicle (FlexiLoco's ceiling of
     // `geometry.pivotDistance`).

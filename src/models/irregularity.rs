@@ -34,9 +34,9 @@ pub struct Vrs {
 }
 
 /// The rows, in the order of [`Vrs`] (Reals, Integers, the String); `source` is the
-/// enumeration of the FMU's sources and `source_start` its start item.
+/// enumeration of the FMU's sources, its first item the default.
 #[rustfmt::skip]
-pub fn rows(prefix: &str, vrs: &Vrs, source: &'static Enumeration, source_start: i32) -> Vec<Variable> {
+pub fn rows(prefix: &str, vrs: &Vrs, source: &'static Enumeration) -> Vec<Variable> {
     let d = SyntheticParams::default();
     let name = |n: &str| format!("{prefix}{n}");
     let real = |n: &str, vr, unit, start, (min, max), text: &str| {
@@ -65,7 +65,7 @@ pub fn rows(prefix: &str, vrs: &Vrs, source: &'static Enumeration, source_start:
               from where wheelset 1 stands at initialization (the vehicle starts in equilibrium \
               on the designed track); 0 = none"),
         Variable::enumeration(name("source"), src, source)
-            .parameter(Variability::Fixed, Start::Integer(source_start))
+            .parameter(Variability::Fixed, Start::Integer(1))
             .describe("where the irregularity comes from"),
         Variable::enumeration(name("spectrum"), spectrum, &SPECTRUM)
             .parameter(Variability::Fixed, Start::Integer(1)).describe("spectrum of the synthetic irregularity"),
