@@ -11,6 +11,8 @@
 //! At a vertical-gap minimum the slopes of wheel and rail are equal: that slope gives the
 //! contact angle δ; the normal approach is the vertical penetration times cos δ.
 
+use nalgebra::Vector3;
+
 use super::hertz::HertzCoefficients;
 use super::kalker::KalkerCoefficients;
 use super::setup::WheelRail;
@@ -29,6 +31,15 @@ pub struct WheelsetPose {
     pub roll: f64,
     /// Yaw angle about z \[rad\] (used in the creepages, not in the geometry; see the module docs).
     pub yaw: f64,
+}
+
+impl WheelsetPose {
+    /// Axle direction `a = R_z(ψ)·R_x(φ)·y = (−sin ψ cos φ, cos ψ cos φ, sin φ)`, track axes.
+    pub fn axle(&self) -> Vector3<f64> {
+        let (sp, cp) = self.yaw.sin_cos();
+        let (sr, cr) = self.roll.sin_cos();
+        Vector3::new(-sp * cr, cp * cr, sr)
+    }
 }
 
 /// Displacement of each rail from its design position (irregularities), track axes \[m\];
@@ -71,9 +82,9 @@ pub struct ContactPoint {
     /// Elastic normal force `c_n·penetration^{3/2}` \[N\].
     pub normal_force: f64,
     /// Position relative to the wheelset centre, track axes \[m\].
-    pub position: [f64; 3],
+    pub position: Vector3<f64>,
     /// Unit normal, rail towards wheel, track axes.
-    pub normal: [f64; 3],
+    pub normal: Vector3<f64>,
     /// Hertz coefficients of this point.
     pub hertz: HertzCoefficients,
     /// Kalker coefficients of this point's ellipse.
@@ -308,12 +319,12 @@ impl WheelRail {
             penetration,
             semi_axes: [c.hertz.alpha_a * root, c.hertz.alpha_b * root],
             normal_force: c.hertz.c_n * penetration * root,
-            position: [
+            position: Vector3::new(
                 0.0,
                 p.reference[0] + m * c.offset[0],
                 p.reference[1] + c.offset[1],
-            ],
-            normal: [0.0, -m * sd, cd],
+            ),
+            normal: Vector3::new(0.0, -m * sd, cd),
             hertz: c.hertz,
             kalker: c.kalker,
         }

@@ -101,14 +101,8 @@ fn residual(pair: &WheelRail, pose: &WheelsetPose, spin: f64) -> ([f64; 3], Whee
         curvature: 0.0,
     };
     let f = pair.forces(&pair.search(pose, &rails), pose, &rates, &running, &rails);
-    let (sp, cp) = pose.yaw.sin_cos();
-    let (sr, cr) = pose.roll.sin_cos();
-    let axle = [-sp * cr, cp * cr, sr];
-    let moment: f64 = f
-        .wheels
-        .iter()
-        .map(|w| (0..3).map(|k| w.moment[k] * axle[k]).sum::<f64>())
-        .sum();
+    let axle = pose.axle();
+    let moment: f64 = f.wheels.iter().map(|w| w.moment.dot(&axle)).sum();
     (
         [
             f.wheels[0].force[2] - WHEEL_LOAD,

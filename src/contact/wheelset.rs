@@ -4,9 +4,12 @@
 //!
 //! Kinematics (track axes moving along the centreline at speed `v`, turning at `v·κ`): the
 //! wheelset's angular velocity is `Ω·a + φ̇·x' + (ψ̇ + v·κ)·z` with the axle axis
-//! `a = (−sin ψ cos φ, cos ψ cos φ, sin φ)` and `Ω = v/r0 + ω_dev`. The slip velocity of the
-//! wheel material at contact point `P` is `(v − v·κ·y, ẏ, ż) + ω × (P − C)`; creepages are its
-//! components along `t1 = x` and `t2 = n × x` divided by `v`, spin is `ω·n / v`.
+//! `a = (−sin ψ cos φ, cos ψ cos φ, sin φ)` ([`WheelsetPose::axle`]), `x' = (cos ψ, sin ψ, 0)`
+//! and `Ω = v/r0 + ω_dev`. The slip velocity of the wheel material at contact point `P` is
+//! `(v − v·κ·y, ẏ, ż) + ω × (P − C)`; creepages are its components along `t1 = x` and
+//! `t2 = n × x` divided by `v`, spin is `ω·n / v`.
+
+use nalgebra::Vector3;
 
 use super::creepage::CreepInput;
 use super::geometry::{ContactPoint, RailDisplacement, WheelsetContact, WheelsetPose, SIDE};
@@ -46,16 +49,16 @@ pub struct ContactForce {
     /// Tangential forces `[Fx, Fy]` in the contact plane \[N\].
     pub tangential: [f64; 2],
     /// Total force on the wheel, track axes \[N\].
-    pub force: [f64; 3],
+    pub force: Vector3<f64>,
 }
 
 /// Rail-on-wheel forces of one wheel.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct WheelForces {
     /// Total force, track axes \[N\] (y: guiding force Y; z: wheel load Q).
-    pub force: [f64; 3],
+    pub force: Vector3<f64>,
     /// Moment about the wheelset centre, track axes \[N·m\].
-    pub moment: [f64; 3],
+    pub moment: Vector3<f64>,
     /// Per contact point `[tread, flange]`.
     pub points: [Option<ContactForce>; 2],
 }
@@ -67,40 +70,27 @@ pub struct WheelsetForces {
     pub wheels: [WheelForces; 2],
 }
 
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
 /// Position and normal (track axes) of a contact point of a wheelset yawed by ψ (`sp`, `cp` =
 /// sin ψ, cos ψ) on side `m`: the point found in the axle's vertical plane is turned with the
 /// axle, and moved around the wheel circle by the lead angle `θ = m·ψ·tan δ` — where a yawed
 /// wheel of contact angle δ comes closest to its rail (see the module docs).
-fn placed(p: &ContactPoint, m: f64, sp: f64, cp: f64) -> ([f64; 3], [f64; 3]) {
+fn placed(p: &ContactPoint, m: f64, sp: f64, cp: f64) -> (Vector3<f64>, Vector3<f64>) {
     let theta = m * sp * p.contact_angle.tan();
     let (st, ct) = theta.sin_cos();
     let rho = p.rolling_radius;
-    let [_, y, z] = p.position;
-    let [_, ny, nz] = p.normal;
-    let position = [rho * st - y * sp, y * cp, z + rho * (1.0 - ct)];
-    let normal = [-nz * st - ny * sp, ny * cp, nz * ct];
-    let l = dot(normal, normal).sqrt();
-    (position, normal.map(|c| c / l))
+    let (y, z) = (p.position.y, p.position.z);
+    let (ny, nz) = (p.normal.y, p.normal.z);
+    let position = Vector3::new(rho * st - y * sp, y * cp, z + rho * (1.0 - ct));
+    let normal = Vector3::new(-nz * st - ny * sp, ny * cp, nz * ct);
+    (position, normal.normalize())
 }
 
 /// Velocities at a wheel: the wheelset's angular velocity and centre velocity, and the
 /// rate of the rail displacement under it (track axes).
 struct Motion {
-    omega: [f64; 3],
-    centre: [f64; 3],
-    rail: [f64; 3],
+    omega: Vector3<f64>,
+    centre: Vector3<f64>,
+    rail: Vector3<f64>,
 }
 
 impl WheelRail {
@@ -121,35 +111,29 @@ impl WheelRail {
         let (sp, cp) = pose.yaw.sin_cos();
         let (sr, cr) = pose.roll.sin_cos();
         let spin = v / self.r0 + rates.spin_deviation;
-        let omega = [
+        // Ω·a + φ̇·x' + (ψ̇ + v·κ)·z written out: the sum of the scaled axes rounds otherwise,
+        // and the step-size control carries a change in the last bit on to the results.
+        let omega = Vector3::new(
             -spin * sp * cr + rates.roll_rate * cp,
             spin * cp * cr + rates.roll_rate * sp,
             spin * sr + rates.yaw_rate + v * running.curvature,
-        ];
-        let centre = [v - v * running.curvature * pose.y, rates.y_dot, rates.z_dot];
+        );
+        let centre = Vector3::new(v - v * running.curvature * pose.y, rates.y_dot, rates.z_dot);
         let mut out = WheelsetForces::default();
         for (j, (wheel, wc)) in out.wheels.iter_mut().zip(contact.wheels.iter()).enumerate() {
             let motion = Motion {
                 omega,
                 centre,
-                rail: [0.0, rails.lateral_rate[j], rails.vertical_rate[j]],
+                rail: Vector3::new(0.0, rails.lateral_rate[j], rails.vertical_rate[j]),
             };
             for (slot, p) in wheel.points.iter_mut().zip(wc.points.iter()) {
                 let Some(p) = p.filter(|p| p.penetration > 0.0) else {
                     continue;
                 };
                 let (position, normal) = placed(&p, SIDE[j], sp, cp);
-                let f = self.point_force(&p, position, normal, &motion, v);
-                let m = cross(position, f.force);
-                for ((ft, mt), (fk, mk)) in wheel
-                    .force
-                    .iter_mut()
-                    .zip(wheel.moment.iter_mut())
-                    .zip(f.force.iter().zip(m.iter()))
-                {
-                    *ft += fk;
-                    *mt += mk;
-                }
+                let f = self.point_force(&p, &position, &normal, &motion, v);
+                wheel.force += f.force;
+                wheel.moment += position.cross(&f.force);
                 *slot = Some(f);
             }
         }
@@ -159,8 +143,8 @@ impl WheelRail {
     fn point_force(
         &self,
         p: &ContactPoint,
-        position: [f64; 3],
-        n: [f64; 3],
+        position: &Vector3<f64>,
+        n: &Vector3<f64>,
         motion: &Motion,
         v: f64,
     ) -> ContactForce {
@@ -168,23 +152,17 @@ impl WheelRail {
             omega,
             centre,
             rail,
-        } = *motion;
-        let w = cross(omega, position);
-        let slip = [centre[0] + w[0], centre[1] + w[1], centre[2] + w[2]];
+        } = motion;
+        let slip = centre + omega.cross(position);
         // t1: x projected on the contact plane; t2 = n × t1.
-        let t1 = {
-            let d = n[0];
-            let v = [1.0 - d * n[0], -d * n[1], -d * n[2]];
-            let l = dot(v, v).sqrt();
-            [v[0] / l, v[1] / l, v[2] / l]
-        };
-        let t2 = cross(n, t1);
+        let t1 = (Vector3::x() - n * n.x).normalize();
+        let t2 = n.cross(&t1);
         // The contact closes at the wheel's velocity relative to the rail's displacement rate
         // (a wheel running over a level or alignment irregularity); the creepages are
         // relative to the rail's material, which stays put under a geometric irregularity.
-        let approach_rate = -dot([slip[0], slip[1] - rail[1], slip[2] - rail[2]], n);
+        let approach_rate = -(slip - rail).dot(n);
         let normal_force = (p.normal_force + self.damping * approach_rate).max(0.0);
-        let creepage = [dot(slip, t1) / v, dot(slip, t2) / v, dot(omega, n) / v];
+        let creepage = [slip.dot(&t1) / v, slip.dot(&t2) / v, omega.dot(n) / v];
         let input = CreepInput {
             a: p.semi_axes[0],
             b: p.semi_axes[1],
@@ -198,9 +176,7 @@ impl WheelRail {
             speed: v,
         };
         let tangential = self.law.forces(&input);
-        let force: [f64; 3] = std::array::from_fn(|k| {
-            normal_force * n[k] + tangential[0] * t1[k] + tangential[1] * t2[k]
-        });
+        let force = n * normal_force + t1 * tangential[0] + t2 * tangential[1];
         ContactForce {
             normal_force,
             creepage,

@@ -14,6 +14,8 @@
 //! acceleration `a_q` of [`super::cant`] (the rails push towards the curve centre): zero at
 //! zero cant deficiency.
 
+use nalgebra::Vector3;
+
 use super::alignment::{Track, TrackPoint};
 use super::cant::STANDARD_GRAVITY;
 use super::error::TrackError;
@@ -27,62 +29,54 @@ pub struct FrameMotion {
     /// Roll (cant) rate `φ̇_t = v·dφ_t/ds` [rad/s].
     pub roll_rate: f64,
     /// Angular velocity `ω` [rad/s].
-    pub angular_velocity: [f64; 3],
+    pub angular_velocity: Vector3<f64>,
     /// Angular acceleration `dω/dt` [rad/s²] (inside a section).
-    pub angular_acceleration: [f64; 3],
+    pub angular_acceleration: Vector3<f64>,
     /// Acceleration of the origin `a₀` [m/s²].
-    pub acceleration: [f64; 3],
+    pub acceleration: Vector3<f64>,
     /// Gravity vector [m/s²].
-    pub gravity: [f64; 3],
-}
-
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
+    pub gravity: Vector3<f64>,
 }
 
 impl FrameMotion {
     /// Frame motion at the track point `p` for speed `v` [m/s] and `v̇` [m/s²].
     pub fn new(p: &TrackPoint, v: f64, v_dot: f64) -> Self {
+        // The vertical and the level lateral direction in frame axes: u = R_x(φ_t)ᵀ·z =
+        // (0, sin φ_t, cos φ_t) and n = u × x = (0, cos φ_t, −sin φ_t).
         let (sp, cp) = p.cant_angle.sin_cos();
+        let x = Vector3::x();
+        let up = Vector3::new(0.0, sp, cp);
+        let lateral = up.cross(&x);
         let k = p.curvature;
         let dphi = p.cant_angle_rate;
-        // ω = v·w(s) with w = (φ', κ sin φ, κ cos φ); dω/dt = v̇·w + v²·dw/ds.
-        let w = [dphi, k * sp, k * cp];
-        let dw = [
-            p.cant_angle_rate2,
-            p.curvature_rate * sp + k * cp * dphi,
-            p.curvature_rate * cp - k * sp * dphi,
-        ];
-        let g = STANDARD_GRAVITY;
+        // ω = v·w(s) with w = φ'·x + κ·u; dω/dt = v̇·w + v²·dw/ds with du/ds = φ'·n.
+        let w = x * dphi + up * k;
+        let dw = x * p.cant_angle_rate2 + up * p.curvature_rate + lateral * k * dphi;
         Self {
             yaw_rate: v * k,
             roll_rate: v * dphi,
-            angular_velocity: w.map(|wi| v * wi),
-            angular_acceleration: [0, 1, 2].map(|i| v_dot * w[i] + v * v * dw[i]),
-            acceleration: [v_dot, v * v * k * cp, -v * v * k * sp],
-            gravity: [0.0, -g * sp, -g * cp],
+            angular_velocity: w * v,
+            angular_acceleration: w * v_dot + dw * (v * v),
+            acceleration: x * v_dot + lateral * (v * v * k),
+            gravity: up * -STANDARD_GRAVITY,
         }
     }
 
     /// Specific force [m/s²] the supports must give a body at rest at the origin: `a₀ − g`.
-    pub fn specific_force(&self) -> [f64; 3] {
-        [0, 1, 2].map(|i| self.acceleration[i] - self.gravity[i])
+    pub fn specific_force(&self) -> Vector3<f64> {
+        self.acceleration - self.gravity
     }
 
     /// Absolute acceleration [m/s²] of a point at `r` \[m\] relative to the origin moving with
     /// `r_dot` [m/s] relative to the frame, minus its relative acceleration `r̈`:
     /// `a₀ + ω̇×r + ω×(ω×r) + 2ω×ṙ` (all in frame axes). Equations of motion in the frame
     /// then read `m·(r̈ + this) = F + m·g`.
-    pub fn transport_acceleration(&self, r: [f64; 3], r_dot: [f64; 3]) -> [f64; 3] {
-        let w = self.angular_velocity;
-        let euler = cross(self.angular_acceleration, r);
-        let centripetal = cross(w, cross(w, r));
-        let coriolis = cross(w, r_dot);
-        [0, 1, 2].map(|i| self.acceleration[i] + euler[i] + centripetal[i] + 2.0 * coriolis[i])
+    pub fn transport_acceleration(&self, r: &Vector3<f64>, r_dot: &Vector3<f64>) -> Vector3<f64> {
+        let w = &self.angular_velocity;
+        let euler = self.angular_acceleration.cross(r);
+        let centripetal = w.cross(&w.cross(r));
+        let coriolis = w.cross(r_dot);
+        self.acceleration + euler + centripetal + coriolis * 2.0
     }
 }
 

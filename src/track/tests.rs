@@ -1,6 +1,7 @@
 //! Tests of the alignment and the frame kinematics against independent values.
 
 use super::*;
+use nalgebra::{Rotation3, Vector3};
 
 fn curve(direction: CurveDirection) -> Track {
     Track::new(TrackParams {
@@ -270,15 +271,16 @@ fn zero_cant_deficiency_gives_zero_lateral_specific_force_in_the_arc() {
     }
 }
 
-/// World position of a point at `r` in frame axes of the frame at `s`.
-fn world_point(t: &Track, s: f64, r: [f64; 3]) -> [f64; 3] {
+/// Orientation `R = R_z(ψ)·R_x(φ_t)` of the frame at `s`.
+fn orientation(t: &Track, s: f64) -> Rotation3<f64> {
     let p = t.at(s).unwrap();
+    Rotation3::from_euler_angles(p.cant_angle, 0.0, p.heading)
+}
+
+/// World position of a point at `r` in frame axes of the frame at `s`.
+fn world_point(t: &Track, s: f64, r: &Vector3<f64>) -> Vector3<f64> {
     let (x, y) = t.position(s).unwrap();
-    let (sp, cp) = p.cant_angle.sin_cos();
-    let (ss, cs) = p.heading.sin_cos();
-    // R_x(φ)·r, then R_z(ψ)
-    let (ry, rz) = (cp * r[1] - sp * r[2], sp * r[1] + cp * r[2]);
-    [x + cs * r[0] - ss * ry, y + ss * r[0] + cs * ry, rz]
+    Vector3::new(x, y, 0.0) + orientation(t, s) * r
 }
 
 #[test]
@@ -287,29 +289,16 @@ fn transport_acceleration_matches_numerical_differentiation() {
     // transition where κ, φ_t and both derivatives are non-zero; the vehicle accelerates.
     let t = curve(CurveDirection::Right);
     let (s0, v, a) = (150.0, 20.0, 0.7);
-    let (r0, u) = ([0.3, 0.4, 1.7], [0.05, -0.2, 0.1]);
-    let at_time = |tau: f64| {
-        let r = [0, 1, 2].map(|i| r0[i] + u[i] * tau);
-        world_point(&t, s0 + v * tau + 0.5 * a * tau * tau, r)
-    };
+    let (r0, u) = (Vector3::new(0.3, 0.4, 1.7), Vector3::new(0.05, -0.2, 0.1));
+    let at_time = |tau: f64| world_point(&t, s0 + v * tau + 0.5 * a * tau * tau, &(r0 + u * tau));
     let h = 1e-3;
     let (m, z, p) = (at_time(-h), at_time(0.0), at_time(h));
-    let acc_world = [0, 1, 2].map(|i| (p[i] - 2.0 * z[i] + m[i]) / (h * h));
-    // Into frame axes: R_x(φ)ᵀ·R_z(ψ)ᵀ·a.
+    let acc_world = (p - 2.0 * z + m) / (h * h);
+    // Into frame axes: Rᵀ·a.
+    let acc_frame = orientation(&t, s0).inverse() * acc_world;
     let tp = t.at(s0).unwrap();
-    let (sp, cp) = tp.cant_angle.sin_cos();
-    let (ss, cs) = tp.heading.sin_cos();
-    let (ax, ay) = (
-        cs * acc_world[0] + ss * acc_world[1],
-        -ss * acc_world[0] + cs * acc_world[1],
-    );
-    let acc_frame = [
-        ax,
-        cp * ay + sp * acc_world[2],
-        -sp * ay + cp * acc_world[2],
-    ];
     let fm = t.frame_motion(s0, v, a).unwrap();
-    let model = fm.transport_acceleration(r0, u); // r̈ = 0
+    let model = fm.transport_acceleration(&r0, &u); // r̈ = 0
     for i in 0..3 {
         assert!(
             (acc_frame[i] - model[i]).abs() < 2e-6,
@@ -335,7 +324,7 @@ fn point_fixed_at_lateral_offset_in_flat_arc_has_centripetal_acceleration() {
     let a = t
         .frame_motion(350.0, v, 0.0)
         .unwrap()
-        .transport_acceleration([0.0, 0.75, 0.0], [0.0; 3]);
+        .transport_acceleration(&Vector3::new(0.0, 0.75, 0.0), &Vector3::zeros());
     let expected = -v * v * 300.75 / (300.0 * 300.0);
     assert!((a[1] - expected).abs() < 1e-13 && a[0].abs() < 1e-15 && a[2].abs() < 1e-15);
 }

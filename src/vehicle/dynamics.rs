@@ -1,6 +1,8 @@
 //! The equations of motion: Newton–Euler per body in its track-following frame
 //! (`m·(r̈ + a_transport) = F + m·g`, `I·(θ̈ + ω̇_frame) = M`), as an [`OdeSystem`].
 
+use nalgebra::Vector3;
+
 use super::error::Failure;
 use super::joints::Kin;
 use super::kinematics::{BodyMotion, Link};
@@ -24,12 +26,13 @@ fn retry(f: Failure) -> RhsError<Failure> {
 impl Model {
     /// Motions of every station's body from the state vector.
     fn motions(&self, y: &[f64], links_mf: &[Link; WHEELSETS]) -> Kin {
-        let vel = |k: usize| y[DOF + k];
+        let pos = |k: usize| Vector3::new(y[k], y[k + 1], y[k + 2]);
+        let vel = |k: usize| pos(DOF + k);
         let six = |o: usize, h: f64| BodyMotion {
-            q: [y[o], y[o + 1], y[o + 2]],
-            r: [y[o + 3], y[o + 4], y[o + 5]],
-            dq: [vel(o), vel(o + 1), vel(o + 2)],
-            dr: [vel(o + 3), vel(o + 4), vel(o + 5)],
+            q: pos(o),
+            r: pos(o + 3),
+            dq: vel(o),
+            dr: vel(o + 3),
             height: h,
         };
         let h = &self.stations.height;
@@ -41,10 +44,10 @@ impl Model {
         for i in 0..WHEELSETS {
             let o = layout::wheelset(i);
             m[st_wheelset(i)] = BodyMotion {
-                q: [y[o], y[o + 1], y[o + 2]],
-                r: [y[o + 3], 0.0, y[o + 4]],
-                dq: [vel(o), vel(o + 1), vel(o + 2)],
-                dr: [vel(o + 3), 0.0, vel(o + 4)],
+                q: pos(o),
+                r: Vector3::new(y[o + 3], 0.0, y[o + 4]),
+                dq: vel(o),
+                dr: Vector3::new(y[DOF + o + 3], 0.0, y[DOF + o + 4]),
                 height: h[st_wheelset(i)],
             };
             // The motor's rotations follow its frame's.
@@ -52,10 +55,10 @@ impl Model {
             let fr = &m[st_frame(bogie_of(i))];
             let l = &links_mf[i];
             m[st_motor(i)] = BodyMotion {
-                q: [y[o], y[o + 1], y[o + 2]],
-                r: [fr.r[0] + l.dphi, fr.r[1], fr.r[2] + l.dpsi],
-                dq: [vel(o), vel(o + 1), vel(o + 2)],
-                dr: [fr.dr[0] + l.rates[2], fr.dr[1], fr.dr[2] + l.rates[1]],
+                q: pos(o),
+                r: fr.r + l.rotation(),
+                dq: vel(o),
+                dr: fr.dr + l.rotation_rate(),
                 height: h[st_motor(i)],
             };
         }
@@ -130,10 +133,10 @@ impl Model {
                     q: wf.force[2],
                 });
             }
-            loads.add(w, [0.0; 3], wf.force);
-            loads.add_moment(w, [wf.moment[0], 0.0, wf.moment[2]]);
-            loads.spin[i] += wf.moment[1];
-            self.report.wheels[i][side.index()] = wf.force;
+            loads.f[w] += wf.force;
+            loads.add_moment(w, &Vector3::new(wf.moment.x, 0.0, wf.moment.z));
+            loads.spin[i] += wf.moment.y;
+            self.report.wheels[i][side.index()] = wf.force.into();
         }
         Ok(())
     }
@@ -200,7 +203,7 @@ impl OdeSystem for Model {
                 .map_err(retry)?;
             // The motor's rotations are slaved to its frame: its moments go there.
             let mm = loads.m[st_motor(i)];
-            loads.add_moment(st_frame(bogie_of(i)), mm);
+            loads.add_moment(st_frame(bogie_of(i)), &mm);
         }
         let hold = -self.hold.stiffness * y[BODY] - self.hold.damping * y[DOF + BODY];
         loads.f[ST_BODY][0] += hold;
@@ -229,26 +232,26 @@ impl Model {
         let translate = |st: usize, mass: f64, o: usize, dy: &mut [f64]| -> FrameMotion {
             let fm = FrameMotion::new(&tp[st], v, 0.0);
             let bm = &kin.m[st];
-            let r = [bm.q[0], bm.q[1], bm.height + bm.q[2]];
-            let a = fm.transport_acceleration(r, bm.dq);
-            for k in 0..3 {
-                dy[DOF + o + k] = loads.f[st][k] / mass + fm.gravity[k] - a[k];
-            }
+            let a = fm.transport_acceleration(&bm.centre(), &bm.dq);
+            let acc = loads.f[st] / mass + fm.gravity - a;
+            dy[DOF + o..DOF + o + 3].copy_from_slice(acc.as_slice());
             fm
         };
-        let rotate = |st: usize, inertia: [f64; 3], o: usize, fm: &FrameMotion, dy: &mut [f64]| {
-            for k in 0..3 {
-                dy[DOF + o + k] = loads.m[st][k] / inertia[k] - fm.angular_acceleration[k];
-            }
-        };
+        let rotate =
+            |st: usize, inertia: Vector3<f64>, o: usize, fm: &FrameMotion, dy: &mut [f64]| {
+                let acc = loads.m[st].component_div(&inertia) - fm.angular_acceleration;
+                dy[DOF + o..DOF + o + 3].copy_from_slice(acc.as_slice());
+            };
         let body = p.body;
         let fm = translate(ST_BODY, body.mass, BODY, dy);
-        rotate(ST_BODY, [body.ixx, body.iyy, body.izz], BODY + 3, &fm, dy);
+        let inertia = Vector3::new(body.ixx, body.iyy, body.izz);
+        rotate(ST_BODY, inertia, BODY + 3, &fm, dy);
         let fr = p.bogie_frame;
+        let inertia = Vector3::new(fr.ixx, fr.iyy, fr.izz);
         for b in 0..BOGIES {
             let o = layout::frame(b);
             let fm = translate(st_frame(b), fr.mass, o, dy);
-            rotate(st_frame(b), [fr.ixx, fr.iyy, fr.izz], o + 3, &fm, dy);
+            rotate(st_frame(b), inertia, o + 3, &fm, dy);
         }
         let ws = p.wheelset;
         for i in 0..WHEELSETS {
@@ -259,8 +262,8 @@ impl Model {
             let (roll_rate, yaw_rate) = (y[DOF + o + 3], y[DOF + o + 4] + fm.yaw_rate);
             let m = &loads.m[st];
             let aa = fm.angular_acceleration;
-            dy[DOF + o + 3] = (m[0] + ws.iyy * spin * yaw_rate) / ws.ixx - aa[0];
-            dy[DOF + o + 4] = (m[2] - ws.iyy * spin * roll_rate) / ws.izz - aa[2];
+            dy[DOF + o + 3] = (m.x + ws.iyy * spin * yaw_rate) / ws.ixx - aa.x;
+            dy[DOF + o + 4] = (m.z - ws.iyy * spin * roll_rate) / ws.izz - aa.z;
             dy[DOF + o + 5] = loads.spin[i] / ws.iyy;
             translate(
                 st_motor(i),

@@ -1,6 +1,8 @@
 //! Joint elements between pairs of bodies: where they attach, how far they are deflected,
 //! and where their forces go. Each element is evaluated in the lower body's frame.
 
+use nalgebra::Vector3;
+
 use super::kinematics::{BodyMotion, Link, PointMotion};
 use super::layout::{Stations, STATIONS};
 use super::loads::Loads;
@@ -17,8 +19,8 @@ pub struct Kin {
 pub struct Joint {
     a: usize,
     b: usize,
-    ra: [f64; 3],
-    rb: [f64; 3],
+    ra: Vector3<f64>,
+    rb: Vector3<f64>,
 }
 
 impl Joint {
@@ -27,18 +29,18 @@ impl Joint {
         Self {
             a,
             b,
-            ra: st.offset(a, point),
-            rb: st.offset(b, point),
+            ra: st.offset(a, point).into(),
+            rb: st.offset(b, point).into(),
         }
     }
 
     /// Offset of the point from B's centre of gravity \[m\].
-    pub fn rb(&self) -> [f64; 3] {
+    pub fn rb(&self) -> Vector3<f64> {
         self.rb
     }
 
     /// Offset of the point from A's centre of gravity \[m\].
-    pub fn ra(&self) -> [f64; 3] {
+    pub fn ra(&self) -> Vector3<f64> {
         self.ra
     }
 
@@ -46,18 +48,18 @@ impl Joint {
     /// straight track. Inlined, so that a caller pays only for the components it reads.
     #[inline(always)]
     pub fn delta(&self, kin: &Kin, link: &Link) -> PointMotion {
-        let pa = link.to_b(&kin.m[self.a].point(self.ra));
-        let pb = kin.m[self.b].point(self.rb);
+        let pa = link.to_b(&kin.m[self.a].point(&self.ra));
+        let pb = kin.m[self.b].point(&self.rb);
         PointMotion {
-            p: [0, 1, 2].map(|k| pa.p[k] - pb.p[k]),
-            v: [0, 1, 2].map(|k| pa.v[k] - pb.v[k]),
+            p: pa.p - pb.p,
+            v: pa.v - pb.v,
         }
     }
 
     /// Applies the force `f` on A (B's axes) to A, and `−f` to B.
     #[inline(always)]
-    pub fn load(&self, loads: &mut Loads, link: &Link, f: [f64; 3]) {
-        loads.add(self.b, self.rb, f.map(|c| -c));
-        loads.add(self.a, self.ra, link.vector_to_a(f));
+    pub fn load(&self, loads: &mut Loads, link: &Link, f: Vector3<f64>) {
+        loads.add(self.b, &self.rb, &-f);
+        loads.add(self.a, &self.ra, &link.vector_to_a(&f));
     }
 }

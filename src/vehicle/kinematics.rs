@@ -12,15 +12,17 @@
 //! relative rotation is linearised, and `V` is integrated from the headings with Simpson's rule
 //! (exact for a clothoid, whose heading is quadratic in `s`).
 
+use nalgebra::Vector3;
+
 use crate::track::TrackPoint;
 
 /// Position and velocity of a point, in one frame \[m, m/s\].
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct PointMotion {
     /// Position relative to the frame origin (centre line at rail level) \[m\].
-    pub p: [f64; 3],
+    pub p: Vector3<f64>,
     /// Velocity relative to the frame \[m/s\].
-    pub v: [f64; 3],
+    pub v: Vector3<f64>,
 }
 
 /// Pose of a rigid body in its frame: translation of the centre of gravity from its
@@ -28,42 +30,29 @@ pub struct PointMotion {
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct BodyMotion {
     /// `[x, y, z]` \[m\].
-    pub q: [f64; 3],
+    pub q: Vector3<f64>,
     /// `[roll, pitch, yaw]` \[rad\].
-    pub r: [f64; 3],
+    pub r: Vector3<f64>,
     /// Translational velocity \[m/s\].
-    pub dq: [f64; 3],
+    pub dq: Vector3<f64>,
     /// Angular velocity \[rad/s\].
-    pub dr: [f64; 3],
+    pub dr: Vector3<f64>,
     /// Nominal height of the centre of gravity above rail \[m\].
     pub height: f64,
 }
 
-/// `a × b`.
-pub fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
 impl BodyMotion {
-    /// Motion of the body point at offset `r` \[m\] from the centre of gravity (body axes).
-    pub fn point(&self, r: [f64; 3]) -> PointMotion {
-        let rot = cross(self.r, r);
-        let vel = cross(self.dr, r);
+    /// Position of the centre of gravity relative to the frame origin \[m\].
+    pub fn centre(&self) -> Vector3<f64> {
+        Vector3::new(self.q.x, self.q.y, self.height + self.q.z)
+    }
+
+    /// Motion of the body point at offset `r` \[m\] from the centre of gravity (body axes):
+    /// `p = c + r + θ×r`, `v = q̇ + θ̇×r`.
+    pub fn point(&self, r: &Vector3<f64>) -> PointMotion {
         PointMotion {
-            p: [
-                self.q[0] + r[0] + rot[0],
-                self.q[1] + r[1] + rot[1],
-                self.height + self.q[2] + r[2] + rot[2],
-            ],
-            v: [
-                self.dq[0] + vel[0],
-                self.dq[1] + vel[1],
-                self.dq[2] + vel[2],
-            ],
+            p: self.centre() + r + self.r.cross(r),
+            v: self.dq + self.dr.cross(r),
         }
     }
 }
@@ -105,42 +94,48 @@ impl Link {
         }
     }
 
-    /// A point's motion given in frame A, expressed in frame B.
+    /// Small rotation of B's axes relative to A's, `Δθ = (Δφ_t, 0, Δψ_t)` \[rad\].
+    pub fn rotation(&self) -> Vector3<f64> {
+        Vector3::new(self.dphi, 0.0, self.dpsi)
+    }
+
+    /// Its rate \[rad/s\].
+    pub fn rotation_rate(&self) -> Vector3<f64> {
+        Vector3::new(self.rates[2], 0.0, self.rates[1])
+    }
+
+    /// A point's motion given in frame A, expressed in frame B: relative to B's origin `o`,
+    /// `r = p − o` and `u = v − ȯ` turned back by the heading difference about z and the cant
+    /// difference about x, linearised: `p_B = r − Δθ×r`, `v_B = u − Δθ×u − Δθ̇×r` with
+    /// `Δθ = (Δφ_t, 0, Δψ_t)`. Written out by components: the cross products with their zero
+    /// components cost three times the operations, and their sums round differently (the
+    /// step-size control carries a change in the last bit on to the results).
     pub fn to_b(&self, m: &PointMotion) -> PointMotion {
-        let [x, y, z] = m.p;
-        let [vx, vy, vz] = m.v;
         let (ps, ph) = (self.dpsi, self.dphi);
         let [dv, dps, dph] = self.rates;
-        let xr = x - self.d;
-        let yr = y - self.versine;
+        let r = m.p - Vector3::new(self.d, self.versine, 0.0);
+        let (x, y, z) = (r.x, r.y, r.z);
+        let (vx, vy, vz) = (m.v.x, m.v.y - dv, m.v.z);
         PointMotion {
-            p: [xr + ps * yr, yr - ps * xr + ph * z, z - ph * yr],
-            v: [
-                vx + ps * (vy - dv) + dps * yr,
-                vy - dv - ps * vx - dps * xr + ph * vz + dph * z,
-                vz - ph * (vy - dv) - dph * yr,
-            ],
+            p: Vector3::new(x + ps * y, y - ps * x + ph * z, z - ph * y),
+            v: Vector3::new(
+                vx + ps * vy + dps * y,
+                vy - ps * vx - dps * x + ph * vz + dph * z,
+                vz - ph * vy - dph * y,
+            ),
         }
     }
 
-    /// A vector given in frame B's axes, expressed in frame A's axes.
-    pub fn vector_to_a(&self, f: [f64; 3]) -> [f64; 3] {
+    /// A vector given in frame B's axes, expressed in frame A's axes: `f + Δθ×f`, by
+    /// components as in [`Link::to_b`].
+    pub fn vector_to_a(&self, f: &Vector3<f64>) -> Vector3<f64> {
         let (ps, ph) = (self.dpsi, self.dphi);
-        [
-            f[0] - ps * f[1],
-            f[1] + ps * f[0] - ph * f[2],
-            f[2] + ph * f[1],
-        ]
+        Vector3::new(f.x - ps * f.y, f.y + ps * f.x - ph * f.z, f.z + ph * f.y)
     }
 
     /// Rotation angles `[roll, pitch, yaw]` given relative to frame A, relative to frame B.
-    pub fn angles_to_b(&self, r: [f64; 3]) -> [f64; 3] {
-        [r[0] - self.dphi, r[1], r[2] - self.dpsi]
-    }
-
-    /// Their rates likewise.
-    pub fn rates_to_b(&self, dr: [f64; 3]) -> [f64; 3] {
-        [dr[0] - self.rates[2], dr[1], dr[2] - self.rates[1]]
+    pub fn angles_to_b(&self, r: &Vector3<f64>) -> Vector3<f64> {
+        r - self.rotation()
     }
 }
 
@@ -218,14 +213,13 @@ mod tests {
             rates: [0.0; 3],
         };
         let m = PointMotion {
-            p: [4.0, 0.03, 0.0],
-            v: [0.0; 3],
+            p: Vector3::new(4.0, 0.03, 0.0),
+            v: Vector3::zeros(),
         };
         let b = l.to_b(&m);
-        assert!(b.p.iter().all(|c| c.abs() < 1e-15), "{:?}", b.p);
+        assert!(b.p.amax() < 1e-15, "{:?}", b.p);
         // Vectors: round trip to first order.
-        let f = [1.0, 2.0, 3.0];
-        let fa = l.vector_to_a(f);
+        let fa = l.vector_to_a(&Vector3::new(1.0, 2.0, 3.0));
         assert!((fa[1] - (2.0 + 0.014 - 0.03)).abs() < 1e-15);
     }
 }

@@ -1,6 +1,7 @@
 //! Accumulator of generalised forces per body, in each body's own frame.
 
-use super::kinematics::cross;
+use nalgebra::Vector3;
+
 use super::layout::{STATIONS, WHEELSETS};
 
 /// Forces \[N\] and moments about the centre of gravity \[N·m\] on every station's body, and
@@ -8,9 +9,9 @@ use super::layout::{STATIONS, WHEELSETS};
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Loads {
     /// Force per station.
-    pub f: [[f64; 3]; STATIONS],
+    pub f: [Vector3<f64>; STATIONS],
     /// Moment per station.
-    pub m: [[f64; 3]; STATIONS],
+    pub m: [Vector3<f64>; STATIONS],
     /// Spin torque on each wheelset.
     pub spin: [f64; WHEELSETS],
     /// Torque on each drive unit.
@@ -19,18 +20,13 @@ pub struct Loads {
 
 impl Loads {
     /// Adds the force `f` acting at offset `r` from the centre of gravity of station `st`.
-    pub fn add(&mut self, st: usize, r: [f64; 3], f: [f64; 3]) {
-        let m = cross(r, f);
-        for k in 0..3 {
-            self.f[st][k] += f[k];
-            self.m[st][k] += m[k];
-        }
+    pub fn add(&mut self, st: usize, r: &Vector3<f64>, f: &Vector3<f64>) {
+        self.f[st] += f;
+        self.m[st] += r.cross(f);
     }
 
     /// Adds a pure moment.
-    pub fn add_moment(&mut self, st: usize, m: [f64; 3]) {
-        for (acc, mk) in self.m[st].iter_mut().zip(m) {
-            *acc += mk;
-        }
+    pub fn add_moment(&mut self, st: usize, m: &Vector3<f64>) {
+        self.m[st] += m;
     }
 }

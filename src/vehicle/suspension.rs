@@ -1,5 +1,7 @@
 //! The suspension joint elements, each evaluated separately (paper §3), assembled per bogie.
 
+use nalgebra::Vector3;
+
 use super::elements::{bump_stop, spring_damper, yaw_damper};
 use super::error::Failure;
 use super::joints::{Joint, Kin};
@@ -47,12 +49,12 @@ impl Model {
                 d.p[2],
                 0.0,
             );
-            j.load(loads, link, [0.0, 0.0, fz[i]]);
+            j.load(loads, link, Vector3::new(0.0, 0.0, fz[i]));
         }
         // Horizontal: the frame's pose relative to the body at the pivot, body axes.
         let pivot = joint(0.0, 0.0, zs);
         let d = pivot.delta(kin, link);
-        let psi_body = link.angles_to_b(kin.m[a].r)[2];
+        let psi_body = link.angles_to_b(&kin.m[a].r).z;
         let beta = kin.m[f].r[2] - psi_body;
         let (tx, ty) = (-d.p[0], -d.p[1]);
         let pose = BogiePose {
@@ -67,19 +69,19 @@ impl Model {
                 bogie: b + 1,
                 reason,
             })?;
-        let on_frame = [sec.fx - psi_body * sec.fy, sec.fy + psi_body * sec.fx, 0.0];
+        let on_frame = Vector3::new(sec.fx - psi_body * sec.fy, sec.fy + psi_body * sec.fx, 0.0);
         // Force on the body (A) is −on_frame; Joint::load takes the force on A.
-        pivot.load(loads, link, on_frame.map(|c| -c));
-        loads.add_moment(f, [0.0, 0.0, sec.mz]);
-        loads.add_moment(a, [0.0, 0.0, sec.mz_body]);
+        pivot.load(loads, link, -on_frame);
+        loads.add_moment(f, &Vector3::new(0.0, 0.0, sec.mz));
+        loads.add_moment(a, &Vector3::new(0.0, 0.0, sec.mz_body));
         // Secondary dampers.
         let sd = self.p.secondary_dampers;
         for sy in SIDE_Y {
             let j = joint(0.0, sy * sd.vertical_lateral_offset, zs);
             let dv = j.delta(kin, link).v[2];
-            j.load(loads, link, [0.0, 0.0, -sd.vertical * dv]);
+            j.load(loads, link, Vector3::new(0.0, 0.0, -sd.vertical * dv));
         }
-        pivot.load(loads, link, [0.0, -sd.lateral * d.v[1], 0.0]);
+        pivot.load(loads, link, Vector3::new(0.0, -sd.lateral * d.v[1], 0.0));
         // Yaw dampers (longitudinal, Maxwell element).
         let yd = self.p.yaw_damper;
         for (side, sy) in SIDE_Y.into_iter().enumerate() {
@@ -88,7 +90,7 @@ impl Model {
             let elong = j.delta(kin, link).p[0];
             let (force, rate) = yaw_damper(&yd, elong, y[yaw_state(k)]);
             dstroke[k] = rate;
-            j.load(loads, link, [-force, 0.0, 0.0]);
+            j.load(loads, link, Vector3::new(-force, 0.0, 0.0));
         }
         // Lateral stops, a pair away from the pivot.
         let ls = self.p.lateral_stops;
@@ -97,13 +99,13 @@ impl Model {
             let j = joint(sx * ls.longitudinal_offset, 0.0, zs);
             let fy = bump_stop(&ls, 0.5 * ls.pair_stiffness, j.delta(kin, link).p[1]);
             stop_force += fy;
-            j.load(loads, link, [0.0, fy, 0.0]);
+            j.load(loads, link, Vector3::new(0.0, fy, 0.0));
         }
         // Traction rod (low level, longitudinal).
         let tr = self.p.traction_rod;
         let j = joint(0.0, 0.0, tr.height);
         let dx = j.delta(kin, link).p[0];
-        j.load(loads, link, [-tr.stiffness * dx, 0.0, 0.0]);
+        j.load(loads, link, Vector3::new(-tr.stiffness * dx, 0.0, 0.0));
         let rep = &mut self.report;
         rep.secondary[b] = sec;
         rep.secondary_pose[b] = pose;
@@ -127,14 +129,14 @@ impl Model {
             ];
             let j = Joint::new(&self.stations, f, w, point);
             let d = j.delta(kin, link);
-            let coil = [
+            let coil = Vector3::new(
                 -p.coil_kx * d.p[0],
                 -p.coil_ky * d.p[1],
                 spring_damper(self.pre.loads.primary_spring, p.coil_kz, 0.0, d.p[2], 0.0),
-            ];
-            let rod = [-p.rod_kx * d.p[0], -p.rod_ky * d.p[1], 0.0];
-            let damper = [0.0, 0.0, -p.damper_cz * d.v[2]];
-            j.load(loads, link, [0, 1, 2].map(|k| coil[k] + rod[k] + damper[k]));
+            );
+            let rod = Vector3::new(-p.rod_kx * d.p[0], -p.rod_ky * d.p[1], 0.0);
+            let damper = Vector3::new(0.0, 0.0, -p.damper_cz * d.v[2]);
+            j.load(loads, link, coil + rod + damper);
         }
     }
 
@@ -148,11 +150,8 @@ impl Model {
         let d = j.delta(kin, link);
         let k = [ms.kx, ms.ky, ms.kz];
         let pre = [0.0, 0.0, self.pre.motor];
-        j.load(
-            loads,
-            link,
-            [0, 1, 2].map(|c| spring_damper(pre[c], k[c], ms.damping, d.p[c], d.v[c])),
-        );
+        let force = [0, 1, 2].map(|c| spring_damper(pre[c], k[c], ms.damping, d.p[c], d.v[c]));
+        j.load(loads, link, force.into());
     }
 
     /// Drive coupling of wheelset `i` (link motor → wheelset): radial stiffness between the
@@ -173,10 +172,10 @@ impl Model {
         let j = Joint::new(&self.stations, m, w, point);
         let d = j.delta(kin, link);
         let kr = dc.radial_stiffness;
-        j.load(loads, link, [-kr * d.p[0], 0.0, -kr * d.p[2]]);
+        j.load(loads, link, Vector3::new(-kr * d.p[0], 0.0, -kr * d.p[2]));
         let t = dc.torsional_stiffness * twist;
         loads.spin[i] += t;
         loads.drive[i] += self.torque[i] - t;
-        loads.add_moment(m, [0.0, -self.torque[i], 0.0]);
+        loads.add_moment(m, &Vector3::new(0.0, -self.torque[i], 0.0));
     }
 }
