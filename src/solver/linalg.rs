@@ -1,12 +1,16 @@
-//! Dense LU factorisation with partial pivoting, in place, in preallocated buffers, and the
-//! iteration matrix `I − c·J` of the Rosenbrock-W method built on it ([`IterationMatrix`]).
+//! Dense LU factorisation with partial pivoting, in place, in preallocated nalgebra storage,
+//! and the iteration matrix `I − c·J` of the Rosenbrock-W method built on it
+//! ([`IterationMatrix`]). The Jacobians come in as row-major slices.
 
-/// An `n × n` matrix (row-major) and its LU factors with the row permutation.
+use nalgebra::{DMatrix, DMatrixView};
+
+/// An `n × n` matrix and its LU factors with the row permutation, stored transposed: column
+/// `i` of `lu` is row `i` (the Jacobians come row-major, and the elimination and the
+/// substitutions run along rows, contiguous so).
 #[derive(Debug, Clone)]
 pub struct Lu {
-    n: usize,
-    /// `L` (unit diagonal, below) and `U` (on and above the diagonal), row-major.
-    lu: Vec<f64>,
+    /// `L` (unit diagonal, below) and `U` (on and above the diagonal), transposed.
+    lu: DMatrix<f64>,
     /// Row `k` of the factors is row `perm[k]` of the matrix.
     perm: Vec<usize>,
 }
@@ -22,58 +26,52 @@ impl Lu {
     /// Buffers for `n × n` (the only allocation).
     pub fn new(n: usize) -> Self {
         Self {
-            n,
-            lu: vec![0.0; n * n],
+            lu: DMatrix::zeros(n, n),
             perm: (0..n).collect(),
         }
     }
 
     /// Factorises `I − scale·J` for the row-major `J` (`n²` entries).
     pub fn factor_shifted(&mut self, jacobian: &[f64], scale: f64) -> Result<(), Singular> {
-        for (l, j) in self.lu.iter_mut().zip(jacobian) {
-            *l = -scale * j;
-        }
-        self.factor_identity_minus()
+        self.lu.copy_from_slice(jacobian);
+        self.factor_identity_minus(scale)
     }
 
-    /// Factorises `I + M` with `M` already in the buffer.
-    fn factor_identity_minus(&mut self) -> Result<(), Singular> {
-        let n = self.n;
-        for i in 0..n {
-            self.lu[i * n + i] += 1.0;
+    /// Factorises `I − scale·A` with `Aᵀ` already in the buffer.
+    fn factor_identity_minus(&mut self, scale: f64) -> Result<(), Singular> {
+        self.lu *= -scale;
+        for i in 0..self.lu.nrows() {
+            self.lu[(i, i)] += 1.0;
         }
         self.factor_in_place()
     }
 
-    /// Gaussian elimination with row pivoting (largest magnitude in the column).
+    /// Gaussian elimination with row pivoting (largest magnitude in the column). A row with a
+    /// zero multiplier is left as it is (the Jacobians are sparse).
     fn factor_in_place(&mut self) -> Result<(), Singular> {
-        let n = self.n;
         for (k, p) in self.perm.iter_mut().enumerate() {
             *p = k;
         }
+        let n = self.lu.nrows();
         for k in 0..n {
-            let (p, pivot) = (k..n)
-                .map(|i| (i, self.lu[i * n + k].abs()))
-                .fold((k, -1.0), |best, c| if c.1 > best.1 { c } else { best });
-            if !(pivot > 0.0 && pivot.is_finite()) {
+            // Column k of the matrix from row k on is row k of the storage.
+            let p = k + self.lu.view_range(k, k..).iamax_full().1;
+            let pivot = self.lu[(k, p)];
+            if !(pivot != 0.0 && pivot.is_finite()) {
                 return Err(Singular { column: k });
             }
             if p != k {
-                for c in 0..n {
-                    self.lu.swap(k * n + c, p * n + c);
-                }
+                self.lu.swap_columns(k, p);
                 self.perm.swap(k, p);
             }
-            let (top, below) = self.lu.split_at_mut((k + 1) * n);
-            let row_k = &top[k * n..];
-            let inv = 1.0 / row_k[k];
-            for row in below.chunks_exact_mut(n) {
+            let inv = 1.0 / pivot;
+            let (row_k, mut below) = self.lu.columns_range_pair_mut(k, k + 1..);
+            let u = row_k.rows_range(k + 1..);
+            for mut row in below.column_iter_mut() {
                 let l = row[k] * inv;
                 row[k] = l;
                 if l != 0.0 {
-                    for (r, u) in row[k + 1..].iter_mut().zip(&row_k[k + 1..]) {
-                        *r -= l * u;
-                    }
+                    row.rows_range_mut(k + 1..).axpy(-l, &u, 1.0);
                 }
             }
         }
@@ -82,15 +80,17 @@ impl Lu {
 
     /// Solves `M·x = b` in place (`x` holds `b` on entry), `scratch` of length `n`.
     pub fn solve(&self, x: &mut [f64], scratch: &mut [f64]) {
-        let n = self.n;
+        let n = self.lu.nrows();
         for (s, &p) in scratch.iter_mut().zip(&self.perm) {
             *s = x[p];
         }
+        // Row i of the factors is column i of the storage, a[i·n..(i + 1)·n].
+        let a = self.lu.as_slice();
         for i in 0..n {
-            scratch[i] -= dot(&self.lu[i * n..i * n + i], &scratch[..i]);
+            scratch[i] -= dot(&a[i * n..i * n + i], &scratch[..i]);
         }
         for i in (0..n).rev() {
-            let row = &self.lu[i * n..(i + 1) * n];
+            let row = &a[i * n..(i + 1) * n];
             scratch[i] = (scratch[i] - dot(&row[i + 1..], &scratch[i + 1..])) / row[i];
         }
         x.copy_from_slice(scratch);
@@ -136,16 +136,13 @@ impl IterationMatrix {
         if p == 0 {
             return self.lu.factor_shifted(jacobian, scale);
         }
-        let nr = d - p;
-        for i in 0..nr {
-            let row = &jacobian[(p + i) * d..(p + i + 1) * d];
-            let out = &mut self.lu.lu[i * nr..(i + 1) * nr];
-            for (j, o) in out.iter_mut().enumerate() {
-                let position_part = if j < p { scale * row[j] } else { 0.0 };
-                *o = -scale * (row[p + j] + position_part);
-            }
-        }
-        self.lu.factor_identity_minus()
+        // The row-major J read column-major is Jᵀ; J_rᵀ = J_{low,(v,z)}ᵀ + c·[J_{low,q}, 0]ᵀ.
+        let (jt, nr) = (DMatrixView::from_slice(jacobian, d, d), d - p);
+        let m = &mut self.lu.lu;
+        m.copy_from(&jt.view((p, p), (nr, nr)));
+        m.rows_mut(0, p)
+            .zip_apply(&jt.view((0, p), (p, nr)), |jr, jq| *jr += scale * jq);
+        self.lu.factor_identity_minus(scale)
     }
 
     /// Solves `W·u = r` in place (`u` holds `r` on entry); `jacobian` is the matrix factorised,
@@ -168,7 +165,9 @@ impl IterationMatrix {
 }
 
 /// `Σ a_i·b_i` in four interleaved partial sums (lets the compiler use vector registers; the
-/// order of the additions is fixed, so the result is deterministic).
+/// order of the additions is fixed, so the result is deterministic). Used instead of
+/// nalgebra's `dot`, which adds in another order: the step-size control carries a change in
+/// the last bit of a solve on to differences at the tolerance level in the results.
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     let mut acc = [0.0; 4];
     let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
