@@ -18,7 +18,7 @@ fn flange_onset_delta_r_and_conicity_at_default_gauges() {
         onset * 1e3,
         d3 * 1e3
     );
-    // Sheet: onset between 6.0 and 6.5 mm (issue: 5–7 mm); Δr(3 mm) ≈ 0.96 mm and γe ≈ 0.18,
+    // Sheet: onset between 6.0 and 6.5 mm (accepted here: 5–7 mm); Δr(3 mm) ≈ 0.96 mm and γe ≈ 0.18,
     // both sensitive to gauge (1437 mm gives ≈ 0.14): ±15 % / ±0.04.
     assert!((5e-3..=7e-3).contains(&onset));
     assert!((d3 / 0.96e-3 - 1.0).abs() < 0.15);

@@ -7,7 +7,7 @@ from fmpy import read_model_description
 from flexiloco import study
 from flexiloco.study import COLUMNS, WHEELS
 
-# The paper's published observations (§4), kN; the tolerances.
+# The paper's published observations (§4) and the tolerances the study accepts, kN.
 PAPER = [
     ("Y12(nopads) − Y12(pads), I = 0", 3.3, 1.0,
      lambda c: c["nopads", 0]["Y12"] - c["pads", 0]["Y12"]),
