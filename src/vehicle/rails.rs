@@ -16,11 +16,6 @@ pub struct RailsAlong {
 }
 
 impl RailsAlong {
-    /// Whether the rails are the designed track's.
-    pub fn is_designed(&self) -> bool {
-        self.irregularity.is_none() && self.windows.is_none()
-    }
-
     /// The rails of wheelset `i` at track position `x` \[m\] and their slope d/dx, the sum of
     /// the irregularity and the window.
     pub fn at(&mut self, i: usize, x: f64) -> Result<(RailPoint, RailPoint), IrregularityError> {

@@ -34,16 +34,20 @@ pub static TYPE: ModelType = crate::model_type!("FlexiLoco", build, write_resour
 /// parameter.
 pub fn config(values: &Values) -> Result<VehicleConfig, String> {
     let vars = description::variables();
-    let p = Named::new(&vars, values);
+    config_of(&Named::new(&vars, values))
+}
+
+/// [`config`] from the values looked up by name.
+fn config_of(p: &Named) -> Result<VehicleConfig, String> {
     let mut cfg = VehicleConfig::default();
-    bind(&p, &mut cfg.params)?;
+    bind(p, &mut cfg.params)?;
     let s = &mut cfg.secondary;
-    bind(&p, s)?;
+    bind(p, s)?;
     let g = &cfg.params.geometry;
     s.ep = g.secondary_lateral_half_spacing;
     s.vp = g.secondary_longitudinal_half_spacing;
     s.pad.enabled = p.boolean("pads.enabled")?;
-    s.model = chosen(&p, "pad.model", &ForceModel::CHOICES)?;
+    s.model = chosen(p, "pad.model", &ForceModel::CHOICES)?;
     cfg.track = TrackParams {
         radius: p.real("track.radius")?,
         cant: p.real("track.cant")?,
@@ -55,17 +59,19 @@ pub fn config(values: &Values) -> Result<VehicleConfig, String> {
     };
     cfg.start = p.real("track.startDistance")?;
     cfg.contact.friction = p.real("friction")?;
-    cfg.contact.creep_law = chosen(&p, "contact.creepLaw", &CreepLaw::NAMED)?;
+    cfg.contact.creep_law = chosen(p, "contact.creepLaw", &CreepLaw::NAMED)?;
     cfg.solver.rel_tolerance = p.real("solver.relTolerance")?;
     cfg.solver.abs_tolerance = p.real("solver.absTolerance")?;
-    cfg.solver.method = chosen(&p, "solver.method", &Method::CHOICES)?;
+    cfg.solver.method = chosen(p, "solver.method", &Method::CHOICES)?;
     cfg.solver.interpolate = p.boolean("solver.interpolate")?;
     cfg.speed = p.real("v")?;
     Ok(cfg)
 }
 
 fn build(values: &Values, resources: &Resources) -> Result<Box<dyn Model>, String> {
-    let mut cfg = config(values)?;
+    let vars = description::variables();
+    let p = Named::new(&vars, values);
+    let mut cfg = config_of(&p)?;
     let table = &values.string[vr::PAD_TABLE as usize];
     if !table.is_empty() {
         let path = resources
@@ -75,8 +81,6 @@ fn build(values: &Values, resources: &Resources) -> Result<Box<dyn Model>, Strin
     }
     let start = cfg.start;
     let mut loco = Locomotive::new(cfg).map_err(|e| e.to_string())?;
-    let vars = description::variables();
-    let p = Named::new(&vars, values);
     let sources = &description::IRREGULARITY_SOURCES;
     if let Some(kind) = chosen(&p, "irregularity.source", sources)? {
         let offsets = loco.wheelset_positions();

@@ -147,12 +147,6 @@ impl RailLine {
         Ok(())
     }
 
-    /// The sample at grid index `k`.
-    pub fn sample(&mut self, k: i64) -> Result<Sample, IrregularityError> {
-        self.ensure(k, k)?;
-        Ok(self.samples[(k - self.first) as usize])
-    }
-
     /// The rails at track position `x` \[m\] and their slope d/dx.
     pub fn at(&mut self, x: f64) -> Result<(RailPoint, RailPoint), IrregularityError> {
         let (k, u) = interval(x)?;

@@ -246,11 +246,6 @@ impl TrackIrregularity {
         }
     }
 
-    /// Wheelset i's position ahead of the reference point \[m\].
-    pub fn offsets(&self) -> [f64; WHEELSETS] {
-        self.offsets
-    }
-
     /// The rails under each wheelset, the reference point at `s` \[m\]. Allocates nothing
     /// (but an error).
     pub fn under_wheels(&mut self, s: f64) -> Result<[RailPoint; WHEELSETS], IrregularityError> {
