@@ -19,15 +19,11 @@ import argparse
 import csv
 import multiprocessing
 import pathlib
-import shutil
-import tempfile
 from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
-from fmpy import extract
 
-from flexiloco import cosim, quasistatic, ssp
-from flexiloco.slave import Slave
+from flexiloco import cosim, inside, quasistatic, ssp
 
 STEPS = (0.0005, 0.001, 0.002, 0.005, 0.01)  # s
 FINE = 0.0002  # s, the systems' own reference step
@@ -40,33 +36,7 @@ FORCES = [f"wheel[{i},{j}].{q}" for i, j in cosim.WHEELS for q in ("Y", "Q")]
 def reference(fmu, ssp_path, step, stop=STOP):
     """(t, {force: array}) of FlexiLoco alone with the irregularity inside, at `step` up to
     `stop`, for t_1 … t_n (as `cosim.simulate` returns them)."""
-    with ssp.read(ssp_path) as system:
-        loco = {k: v for k, (_, v) in system.components["loco"].values.items()}
-        track = {k: v for k, (_, v) in system.components["track"].values.items()}
-        times = ssp.time_points(system.start, stop, step)
-    loco.pop("rails.window", None)
-    work = tempfile.mkdtemp(prefix="flexiloco-accuracy-")
-    s = Slave(extract(fmu, work), "reference")
-    try:
-        f = s.fmu
-        s.set({**{k: v for k, v in loco.items() if k != "v"},
-               "irregularity.source": 2,
-               "irregularity.seed": int(track.get("seed", 1)),
-               "irregularity.scale": float(track.get("scale", 1.0))})
-        f.setupExperiment(startTime=times[0])
-        f.enterInitializationMode()
-        s.set({"v": loco["v"]})
-        f.exitInitializationMode()
-        refs = [s.vr[n] for n in FORCES]
-        rows = []
-        for t0, t1 in zip(times[:-1], times[1:]):
-            f.doStep(t0, t1 - t0)
-            rows.append(f.getReal(refs))
-    finally:
-        s.close()
-        shutil.rmtree(work, ignore_errors=True)
-    data = np.array(rows)
-    return np.array(times[1:]), {n: data[:, k] for k, n in enumerate(FORCES)}
+    return inside.simulate(fmu, ssp_path, step, FORCES, stop)
 
 
 def coupled(path, master, step, stop=STOP):

@@ -153,7 +153,7 @@ def law_comparison(results, compared, fmu):
     return out
 
 
-def markdown(results, cant, wall, fmu, compared=None):
+def markdown(results, cant, wall, fmu, compared=None, stiffness=None):
     out = ["# 300 m curve: quasi-static guiding forces with and without tilting pads", ""]
     out += [
         f"R = 300 m right-hand curve, cant D = {cant * 1e3:.0f} mm (the paper gives no cant; "
@@ -182,6 +182,8 @@ def markdown(results, cant, wall, fmu, compared=None):
     out += calibration(fmu)
     if compared is not None:
         out += law_comparison(results, compared, fmu)
+    if stiffness is not None:
+        out += stiffness
     out += ["", "## All cases (kN; γ kN·m/rad; β mrad)", "", "| " + " | ".join(
         ["variant", "I mm", "v km/h"] + [f"Y{i}{j}" for i, j in WHEELS]
         + ["γ1", "γ2", "β1", "β2"]) + " |", "|" + "---|" * 17]
@@ -232,7 +234,7 @@ def markdown(results, cant, wall, fmu, compared=None):
     return "\n".join(out) + "\n"
 
 
-def write(results, out, cant, wall, fmu, compared=None):
+def write(results, out, cant, wall, fmu, compared=None, stiffness=None):
     print()
     print(table(results))
     print()
@@ -244,5 +246,5 @@ def write(results, out, cant, wall, fmu, compared=None):
         for text, paper, tol, ours, inside in observations(second):
             print(f"  with {other}: {text}: paper {paper}, ours {fmt(ours, 2)} "
                   f"{'ok' if inside else 'OUTSIDE'}")
-    (out / "report.md").write_text(markdown(results, cant, wall, fmu, compared))
+    (out / "report.md").write_text(markdown(results, cant, wall, fmu, compared, stiffness))
     print(f"\nwrote {out / 'curve300.csv'}, {out / 'report.md'} (wall {wall:.1f} s)")

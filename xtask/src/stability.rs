@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use crate::options::{assignment, forward, positive};
 use crate::study::plots::{line_chart, Curve};
 use crate::study::{run_python, table::Table};
-use crate::Result;
+use crate::{fmu, Result};
 use flexiloco::contact::conicity::pair_conicity;
 use flexiloco::contact::WheelRailSetup;
 
@@ -86,7 +86,7 @@ pub fn run(a: Args) -> Result<()> {
         println!("equivalent conicity (EN 15302, {mm} mm) of the default contact: {conicity:.3}");
         options.extend([option.to_string(), format!("{conicity:.4}")]);
     }
-    let out = run_python("flexiloco.stability", &options)?;
+    let out = run_python("flexiloco.stability", &fmu::build(false)?, &options)?;
     let svg = draw(&out)?;
     println!("wrote {}", svg.display());
     Ok(())

@@ -111,8 +111,9 @@ def initialise(slave, values):
     slave.fmu.exitInitializationMode()
 
 
+SPRINGS = [f"bogie[{b}].spring[{k}].Fz" for b in (1, 2) for k in (1, 2, 3, 4)]
 OUTPUTS = ([f"wheel[{i},{j}].{q}" for i, j in WHEELS for q in ("Y", "Q")]
-           + [f"bogie[{b}].{q}" for b in (1, 2) for q in ("gamma", "beta")] + ["s"])
+           + [f"bogie[{b}].{q}" for b in (1, 2) for q in ("gamma", "beta")] + ["s"] + SPRINGS)
 
 
 def simulate(slave, case, overrides=None):
@@ -156,6 +157,8 @@ def evaluate(slave, case, col, overrides=None):
     for b in (1, 2):
         r[f"gamma{b}"] = quasistatic.qst(col[f"bogie[{b}].gamma"], STEP, window) / 1e3
         r[f"beta{b}"] = quasistatic.qst(col[f"bogie[{b}].beta"], STEP, window) * 1e3
+    loads = [quasistatic.qst(col[n], STEP, window) / 1e3 for n in SPRINGS]
+    r["Fz_min_kN"], r["Fz_max_kN"] = min(loads), max(loads)
     inside = np.flatnonzero(window)
     early, late = inside[: len(inside) // 2], inside[len(inside) // 2:]
     y12 = quasistatic.lowpass(inward * col["wheel[1,2].Y"], STEP)

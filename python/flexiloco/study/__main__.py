@@ -1,12 +1,13 @@
 """`python -m flexiloco.study FMU`: the twelve cases of the 300 m curve study, then the same
-cases with the other Polach treatment of spin, and the outputs of the report module."""
+cases with the other Polach treatment of spin, the spring/pad stiffness over the spring loads
+(with `--system` and `--suspension`), and the outputs of the report module."""
 
 import argparse
 import pathlib
 import sys
 import time
 
-from flexiloco import report, study
+from flexiloco import report, spring_loads, study
 
 
 def main(argv=None):
@@ -16,7 +17,13 @@ def main(argv=None):
     p.add_argument("--out", default="target/study")
     p.add_argument("--cant", type=float, default=study.CANT, help="cant D [m] (default 0.150)")
     p.add_argument("--jobs", type=int, default=None)
+    p.add_argument("--system", help="FlexiLocoOnTrack.ssp: the rough straight whose spring "
+                   "loads the stiffness section covers (needs --suspension)")
+    p.add_argument("--suspension", help="SecondarySuspension.fmu: eq. (3) over the loads "
+                   "(needs --system)")
     a = p.parse_args(argv)
+    if (a.system is None) != (a.suspension is None):
+        p.error("--system and --suspension go together")
     out = pathlib.Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
@@ -25,7 +32,13 @@ def main(argv=None):
     default, other, index = report.creep_law_comparison(a.fmu)
     print(f"the same cases with contact.creepLaw = {other} (default {default}):")
     compared = study.run_study(a.fmu, a.cant, a.jobs, overrides={"contact.creepLaw": index})
-    report.write(results, out, cant=a.cant, wall=wall, fmu=a.fmu, compared=(other, compared))
+    stiffness = None
+    ok = [r for r in results if not r["error"]]
+    if a.system is not None and ok:
+        curve = (1e3 * min(r["Fz_min_kN"] for r in ok), 1e3 * max(r["Fz_max_kN"] for r in ok))
+        stiffness = spring_loads.section(a.fmu, a.suspension, a.system, curve)
+    report.write(results, out, cant=a.cant, wall=wall, fmu=a.fmu, compared=(other, compared),
+                 stiffness=stiffness)
     failed = [r for r in results + compared if r["error"]]
     return 1 if failed else 0
 

@@ -4,17 +4,19 @@
 pub mod plots;
 pub mod table;
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use crate::options::{finite, forward};
-use crate::{env, fmu, Result};
+use crate::{env, fmu, ssp, Result};
 
 /// The main job: the 300 m curve study through the FlexiLoco FMU.
 ///
 /// Builds and validates the FMUs (release), runs the twelve cases of the 300 m curve study
 /// through the FlexiLoco FMU with fmpy (python/flexiloco/study/, parallel over the cores),
-/// then draws the figures from target/study/curve300.csv.
+/// reports the spring/pad assembly's eq. (3) stiffness over the spring loads of the curve and
+/// of the coupled system's rough straight (FlexiLocoOnTrack.ssp, written here), then draws
+/// the figures from target/study/curve300.csv.
 #[derive(clap::Args, Debug)]
 pub struct Args {
     /// Cant D [m] (flexiloco.study's default: 0.150).
@@ -29,18 +31,24 @@ pub fn run(a: Args) -> Result<()> {
     let mut options = Vec::new();
     forward(&mut options, "--cant", a.cant);
     forward(&mut options, "--jobs", a.jobs);
-    let out = run_python("flexiloco.study", &options)?;
+    let fmus = fmu::build(false)?;
+    let system = ssp::write(&fmus, false)?;
+    options.push("--system".into());
+    options.push(system.display().to_string());
+    options.push("--suspension".into());
+    options.push(fmus.join("SecondarySuspension.fmu").display().to_string());
+    let out = run_python("flexiloco.study", &fmus, &options)?;
     for path in plots::draw(&out)? {
         println!("wrote {}", path.display());
     }
     Ok(())
 }
 
-/// Builds the FMUs (release) and runs the Python module `module` on FlexiLoco.fmu with
-/// `--out target/study` and the arguments `options`. Returns the output folder.
-pub fn run_python(module: &str, options: &[String]) -> Result<PathBuf> {
+/// Runs the Python module `module` on FlexiLoco.fmu in `dir` (the FMUs [`fmu::build`]
+/// packaged) with `--out target/study` and the arguments `options`. Returns the output
+/// folder.
+pub fn run_python(module: &str, dir: &Path, options: &[String]) -> Result<PathBuf> {
     let py = env::python_venv()?;
-    let dir = fmu::build(false)?;
     let out = env::root().join("target/study");
     env::run(
         Command::new(py)
