@@ -103,6 +103,8 @@ pub mod vr {
     pub const CREEP_LAW: u32 = 2;
     pub const PAD_MODEL: u32 = 3;
     pub const SOLVER_METHOD: u32 = 4;
+    /// After the irregularity's Integer parameters (5…9).
+    pub const SOLVER_EVALUATIONS: u32 = 10;
     /// Boolean.
     pub const PADS_ENABLED: u32 = 0;
     pub const RAILS_RAMP: u32 = 1;
@@ -331,6 +333,8 @@ pub fn variables() -> Vec<Variable> {
             .describe("k_Δ table: empty = physics (eq. 3), else a file in resources/ or an absolute path"),
     ]);
     v.extend(irregularity::rows("irregularity.", &irregularity_vrs(), &IRREGULARITY_SOURCE));
+    v.push(Variable::integer("solver.evaluations", vr::SOLVER_EVALUATIONS).output(&deps)
+        .describe("evaluations of the equations of motion since the start (steps, Jacobians, and those for outputs at interpolated points)"));
     v.push(Variable::boolean("rails.window", vr::RAILS_WINDOW)
         .parameter(Variability::Fixed, Start::Boolean(false))
         .describe("true: the rails under each wheel also include the railWindow inputs, read at the wheel's own position at every evaluation (connect them to a track model's windows, e.g. TrackIrregularity's)"));

@@ -16,6 +16,7 @@ pub mod catalogue;
 pub mod contact;
 pub mod fmi2;
 pub mod models;
+pub mod rotation;
 pub mod solver;
 pub mod suspension;
 pub mod track;

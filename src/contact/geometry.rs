@@ -11,6 +11,7 @@
 //! At a vertical-gap minimum the slopes of wheel and rail are equal: that slope gives the
 //! contact angle δ; the normal approach is the vertical penetration times cos δ.
 
+use crate::rotation;
 use nalgebra::Vector3;
 
 use super::hertz::HertzCoefficients;
@@ -36,8 +37,8 @@ pub struct WheelsetPose {
 impl WheelsetPose {
     /// Axle direction `a = R_z(ψ)·R_x(φ)·y = (−sin ψ cos φ, cos ψ cos φ, sin φ)`, track axes.
     pub fn axle(&self) -> Vector3<f64> {
-        let (sp, cp) = self.yaw.sin_cos();
-        let (sr, cr) = self.roll.sin_cos();
+        let (sp, cp) = rotation::sin_cos(self.yaw);
+        let (sr, cr) = rotation::sin_cos(self.roll);
         Vector3::new(-sp * cr, cp * cr, sr)
     }
 }
@@ -198,7 +199,7 @@ impl WheelRail {
         pose: &WheelsetPose,
         rails: &RailDisplacement,
     ) -> [SidePose; 2] {
-        let (sn, c) = pose.roll.sin_cos();
+        let (sn, c) = rotation::sin_cos(pose.roll);
         let d = self.taping_offset;
         core::array::from_fn(|j| {
             let m = SIDE[j];
@@ -215,7 +216,7 @@ impl WheelRail {
 
     /// Closest approach in the tread and flange zones for a wheel at `(u, θ)`.
     pub(crate) fn candidates(&self, u_ref: f64, theta: f64) -> [Option<Candidate>; 2] {
-        let (sn, c) = theta.sin_cos();
+        let (sn, c) = rotation::sin_cos(theta);
         let rail = self.rail.spline();
         let gap = |s: f64, f: f64| {
             rail.value(u_ref + s * c + f * sn)

@@ -57,6 +57,12 @@ impl Default for PolachParams {
     }
 }
 
+/// |(x, y)| without `hypot`'s care for overflow, which creepages and forces never near
+/// (`hypot` costs several times more).
+fn norm(x: f64, y: f64) -> f64 {
+    (x * x + y * y).sqrt()
+}
+
 /// Friction coefficient at slip velocity `w` \[m/s\].
 fn friction(mu0: f64, w: f64, p: &PolachParams) -> f64 {
     if p.friction_ratio < 1.0 {
@@ -70,13 +76,13 @@ fn friction(mu0: f64, w: f64, p: &PolachParams) -> f64 {
 /// finite as `sr` → 0.
 fn creep_per_creepage(c: &CreepInput, p: &PolachParams, mu: f64, sr: f64) -> f64 {
     let (a, b, n) = (c.a, c.b, c.normal_force);
-    let s = c.xi.hypot(c.eta);
+    let s = norm(c.xi, c.eta);
     let (cx, cy) = if s > 0.0 {
         (c.kalker.c11 * c.xi / s, c.kalker.c22 * c.eta / s)
     } else {
         (c.kalker.c11, 0.0)
     };
-    let stiff = 3.0 / 8.0 * c.shear_modulus / a * cx.hypot(cy);
+    let stiff = 3.0 / 8.0 * c.shear_modulus / a * norm(cx, cy);
     // ε per unit creepage.
     let eps_per_s = 2.0 / 3.0 * stiff * std::f64::consts::PI * a * a * b / (n * mu);
     let eps = eps_per_s * sr;
@@ -115,7 +121,7 @@ fn spin_part(c: &CreepInput, mu: f64, se: f64, s_c: f64) -> f64 {
 /// Polach's method as published: tangential force `[Fx, Fy]` \[N\] on the wheel.
 pub fn polach(c: &CreepInput, p: &PolachParams) -> [f64; 2] {
     let s_yc = spin_lateral(c);
-    let s_c = c.xi.hypot(s_yc);
+    let s_c = norm(c.xi, s_yc);
     if s_c == 0.0 {
         return [0.0; 2];
     }
@@ -131,18 +137,18 @@ pub fn polach(c: &CreepInput, p: &PolachParams) -> [f64; 2] {
 /// Polach's creep part with the spin part added apart and the sum limited to μN (see the
 /// module docs): tangential force `[Fx, Fy]` \[N\] on the wheel.
 pub fn polach_added_spin(c: &CreepInput, p: &PolachParams) -> [f64; 2] {
-    let s = c.xi.hypot(c.eta);
+    let s = norm(c.xi, c.eta);
     let mu = friction(c.mu, s * c.speed.abs(), p);
     let f = creep_per_creepage(c, p, mu, s);
     let mut fx = f * c.xi;
     let mut fy = f * c.eta;
     if c.phi != 0.0 {
         let s_yc = spin_lateral(c);
-        let s_c = if s_yc != c.eta { c.xi.hypot(s_yc) } else { s };
+        let s_c = if s_yc != c.eta { norm(c.xi, s_yc) } else { s };
         fy += spin_part(c, mu, s_c, s_c);
     }
     // Never above the friction limit in total (the spin part is added on top of the creep part).
-    let total = fx.hypot(fy);
+    let total = norm(fx, fy);
     if total > mu * c.normal_force {
         fx *= mu * c.normal_force / total;
         fy *= mu * c.normal_force / total;

@@ -9,6 +9,7 @@
 //! `(v − v·κ·y, ẏ, ż) + ω × (P − C)`; creepages are its components along `t1 = x` and
 //! `t2 = n × x` divided by `v`, spin is `ω·n / v`.
 
+use crate::rotation;
 use nalgebra::Vector3;
 
 use super::creepage::CreepInput;
@@ -76,7 +77,7 @@ pub struct WheelsetForces {
 /// wheel of contact angle δ comes closest to its rail (see the module docs).
 fn placed(p: &ContactPoint, m: f64, sp: f64, cp: f64) -> (Vector3<f64>, Vector3<f64>) {
     let theta = m * sp * p.contact_angle.tan();
-    let (st, ct) = theta.sin_cos();
+    let (st, ct) = rotation::sin_cos(theta);
     let rho = p.rolling_radius;
     let (y, z) = (p.position.y, p.position.z);
     let (ny, nz) = (p.normal.y, p.normal.z);
@@ -108,8 +109,8 @@ impl WheelRail {
         rails: &RailDisplacement,
     ) -> WheelsetForces {
         let v = running.speed;
-        let (sp, cp) = pose.yaw.sin_cos();
-        let (sr, cr) = pose.roll.sin_cos();
+        let (sp, cp) = rotation::sin_cos(pose.yaw);
+        let (sr, cr) = rotation::sin_cos(pose.roll);
         let spin = v / self.r0 + rates.spin_deviation;
         // Ω·a + φ̇·x' + (ψ̇ + v·κ)·z written out: the sum of the scaled axes rounds otherwise,
         // and the step-size control carries a change in the last bit on to the results.

@@ -71,7 +71,7 @@ impl Instance {
         }
         let live = matches!(self.phase, Phase::InitializationMode | Phase::StepComplete);
         if !set && live {
-            if let Err(e) = self.refresh() {
+            if let Err(e) = self.refresh_for(base, vrs) {
                 return Err(self.fail(func, e));
             }
         }

@@ -90,6 +90,8 @@ pub struct Instance {
     pub(super) model: Option<Box<dyn Model>>,
     /// Inputs or parameters changed since the outputs were last set.
     pub(super) dirty: bool,
+    /// The last step left the outputs to [`Model::read_outputs`] (see [`Model::lazy_outputs`]).
+    pub(super) stale: bool,
     pub(super) resources: Resources,
     pub(super) log: Log,
     /// FMU states handed out by fmi2GetFMUstate, owned here; the handle is the address,
@@ -147,6 +149,7 @@ impl Instance {
             start_time: 0.0,
             model: None,
             dirty: true,
+            stale: false,
             resources,
             log,
             states: Vec::new(),
@@ -251,19 +254,37 @@ impl Instance {
         if self.model.is_none() {
             self.model = Some((self.ty.build)(&self.values, &self.resources)?);
         }
-        if self.dirty {
+        if self.dirty || self.stale {
             let model = self.model.as_mut().expect("built above");
             model.update(&mut self.values)?;
-            self.check_outputs()?;
+            self.check_outputs(0..self.values.real.len())?;
             self.dirty = false;
+            self.stale = false;
         }
         Ok(())
     }
 
-    /// No model output may be NaN or infinite.
-    fn check_outputs(&self) -> Result<(), String> {
-        for (vr, x) in self.values.real.iter().enumerate() {
-            let v = &self.table[self.index[Base::Real as usize][vr]];
+    /// Makes the outputs among `vrs` of `base` current for a read: [`Instance::refresh`]
+    /// after a change, [`Model::read_outputs`] after a lazy step.
+    pub(super) fn refresh_for(&mut self, base: Base, vrs: &[u32]) -> Result<(), String> {
+        if self.dirty || !self.stale {
+            return self.refresh();
+        }
+        let model = self.model.as_mut().expect("a lazy step was taken");
+        model.read_outputs(&mut self.values, base, vrs)?;
+        match base {
+            Base::Real => self.check_outputs(vrs.iter().map(|&vr| vr as usize)),
+            _ => Ok(()),
+        }
+    }
+
+    /// No model output among the Real value references `vrs` may be NaN or infinite.
+    fn check_outputs(&self, vrs: impl IntoIterator<Item = usize>) -> Result<(), String> {
+        for vr in vrs {
+            let (v, x) = (
+                &self.table[self.index[Base::Real as usize][vr]],
+                self.values.real[vr],
+            );
             if !x.is_finite() && v.causality == Causality::Output {
                 return Err(format!("the model computed {} = {x}", v.name));
             }
@@ -296,13 +317,20 @@ impl Instance {
         }
         let model = self.model.as_mut().expect("a model exists in StepComplete");
         let stepped = model.step(&mut self.values, &self.rates, t, h);
+        let lazy = stepped.is_ok() && model.lazy_outputs();
         let reached = match &stepped {
             Ok(()) => h,
             Err(StepError::Discard { reached, .. }) => reached.clamp(0.0, h),
             Err(StepError::Error(_)) => 0.0,
         };
         self.finish_extrapolation(reached);
-        let stepped = stepped.and_then(|()| self.check_outputs().map_err(StepError::Error));
+        let stepped = stepped.and_then(|()| match lazy {
+            true => Ok(()),
+            false => self
+                .check_outputs(0..self.values.real.len())
+                .map_err(StepError::Error),
+        });
+        self.stale = lazy;
         match stepped {
             Ok(()) => {
                 self.dirty = false;
@@ -327,6 +355,12 @@ impl Instance {
     }
 
     pub fn terminate(&mut self) -> Status {
+        // Outputs stay readable after fmi2Terminate: those a lazy step left are written now.
+        if self.stale && self.phase == Phase::StepComplete {
+            if let Err(e) = self.refresh() {
+                return self.fail("fmi2Terminate", e);
+            }
+        }
         self.transition("fmi2Terminate", allowed::TERMINATE, Phase::Terminated)
     }
 
@@ -339,6 +373,7 @@ impl Instance {
         self.rates.fill(0.0);
         self.model = None;
         self.dirty = true;
+        self.stale = false;
         self.time = 0.0;
         self.start_time = 0.0;
         self.phase = Phase::Instantiated;

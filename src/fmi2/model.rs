@@ -159,6 +159,19 @@ pub trait Model {
         -> Result<(), StepError>;
     /// Internal state beyond the variables (for FMU states); empty for a memoryless model.
     fn state(&self) -> &[f64];
+    /// Whether a successful [`Model::step`] leaves its outputs to [`Model::read_outputs`],
+    /// which the glue then calls before each read until the next step or change (false: the
+    /// step writes them all).
+    fn lazy_outputs(&self) -> bool {
+        false
+    }
+    /// After a step of a model with [`Model::lazy_outputs`]: writes at least the outputs among
+    /// the value references `vrs` of base `base` that are about to be read. The default
+    /// writes them all ([`Model::update`]).
+    fn read_outputs(&mut self, values: &mut Values, base: Base, vrs: &[u32]) -> Result<(), String> {
+        let _ = (base, vrs);
+        self.update(values)
+    }
     /// Restores what [`Model::state`] returned.
     fn set_state(&mut self, state: &[f64]) -> Result<(), String>;
 }

@@ -30,7 +30,8 @@ pub struct Stats {
     pub accepted: u64,
     /// Rejected steps (error too large, or the system asked for a smaller step).
     pub rejected: u64,
-    /// Right-hand-side evaluations, those for Jacobians included.
+    /// Right-hand-side evaluations, those for Jacobians and [`Integrator::evaluate_current`]
+    /// included.
     pub rhs_evaluations: u64,
     /// Finite-difference Jacobians (Rosenbrock-W; each costs `dim` evaluations).
     pub jacobian_evaluations: u64,
@@ -304,8 +305,9 @@ impl<S: OdeSystem> Integrator<S> {
     }
 
     /// Evaluates `f(t(), y())` into `out` (e.g. to refresh what the system records for its
-    /// outputs) without touching the cached derivative, the Jacobian or the counters: the
-    /// integration continues bit for bit as without this call.
+    /// outputs) without touching the cached derivative or the Jacobian: the integration
+    /// continues bit for bit as without this call. The evaluation is counted in
+    /// [`Stats::rhs_evaluations`].
     pub fn evaluate_current(&mut self, out: &mut [f64]) -> Result<(), SolveError<S::Failure>> {
         if out.len() != self.dim {
             return Err(SolveError::DimensionMismatch {
@@ -316,6 +318,7 @@ impl<S: OdeSystem> Integrator<S> {
         }
         let t = self.t_out;
         let y = if self.ahead() { &self.y_out } else { &self.y };
+        self.stats.rhs_evaluations += 1;
         self.system.rhs(t, y, out).map_err(|e| system_error(t, e))?;
         self.last_eval_current = true;
         Ok(())

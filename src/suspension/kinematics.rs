@@ -6,6 +6,8 @@
 //! the bogie frame's own axes, on the frame. The frame end is found by the exact rigid-body
 //! transform; [`frame_end_eq7_8`] is the paper's analytic-geometry form of the same point.
 
+use crate::rotation;
+
 /// Pose of a bogie frame relative to the body at the pivot.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct BogiePose {
@@ -42,7 +44,7 @@ pub fn body_end(i: usize, vp: f64, ep: f64) -> [f64; 2] {
 /// Geometry of the four assemblies for `pose`, by the exact rigid-body transform
 /// x_f = R + Rot(β)·p_i, deformation body end − frame end (eq. 9–10).
 pub fn assemblies(pose: &BogiePose, vp: f64, ep: f64) -> [AssemblyGeometry; 4] {
-    let (s, c) = pose.yaw.sin_cos();
+    let (s, c) = rotation::sin_cos(pose.yaw);
     core::array::from_fn(|i| {
         let body = body_end(i, vp, ep);
         let frame = [

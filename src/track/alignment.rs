@@ -147,6 +147,8 @@ pub struct TrackPoint {
     pub cant_rate: f64,
     /// Signed cant angle `φ_t` \[rad\] (roll about +x, positive left rail up).
     pub cant_angle: f64,
+    /// `(sin, cos)` of [`TrackPoint::cant_angle`].
+    pub cant_angle_sin_cos: (f64, f64),
     /// `dφ_t/ds` [rad/m].
     pub cant_angle_rate: f64,
     /// `d²φ_t/ds²` [rad/m²] (inside a section; the kinks at section ends are not impulses here).
@@ -161,6 +163,14 @@ pub struct Track {
     params: TrackParams,
     /// Section ends s1..s4 and the total length \[m\].
     ends: [f64; 5],
+    /// The arc's cant angle φ = σ·atan(D/2s0) \[rad\] and its (sin, cos), computed once.
+    arc_cant_angle: (f64, (f64, f64)),
+}
+
+/// The cant angle atan(σ·q) \[rad\] for the signed `σ·q` = σ·D/2s0, with its (sin, cos).
+fn cant_angle(signed_q: f64) -> (f64, (f64, f64)) {
+    let phi = signed_q.atan();
+    (phi, phi.sin_cos())
 }
 
 impl Track {
@@ -174,6 +184,7 @@ impl Track {
         Ok(Self {
             params,
             ends: [s1, s2, s3, s4, s4 + params.straight_length],
+            arc_cant_angle: cant_angle(params.direction.sign() * params.cant / CONTACT_SPACING),
         })
     }
 
@@ -251,13 +262,18 @@ impl Track {
         let q = cant / CONTACT_SPACING;
         let dq = dcant / CONTACT_SPACING;
         let w = 1.0 / (1.0 + q * q);
+        let (cant_angle, cant_angle_sin_cos) = match section {
+            Section::Arc => self.arc_cant_angle,
+            _ => cant_angle(sigma * q),
+        };
         Ok(TrackPoint {
             section,
             curvature: kappa,
             curvature_rate: dkappa,
             cant,
             cant_rate: dcant,
-            cant_angle: sigma * q.atan(),
+            cant_angle,
+            cant_angle_sin_cos,
             cant_angle_rate: sigma * dq * w,
             cant_angle_rate2: -2.0 * sigma * q * dq * dq * w * w,
             heading,

@@ -43,7 +43,7 @@ impl FrameMotion {
     pub fn new(p: &TrackPoint, v: f64, v_dot: f64) -> Self {
         // The vertical and the level lateral direction in frame axes: u = R_x(φ_t)ᵀ·z =
         // (0, sin φ_t, cos φ_t) and n = u × x = (0, cos φ_t, −sin φ_t).
-        let (sp, cp) = p.cant_angle.sin_cos();
+        let (sp, cp) = p.cant_angle_sin_cos;
         let x = Vector3::x();
         let up = Vector3::new(0.0, sp, cp);
         let lateral = up.cross(&x);

@@ -4,7 +4,7 @@ use super::config::VehicleConfig;
 use super::error::VehicleError;
 use super::layout::{st_wheelset, STATES, WHEELSETS};
 use super::model::{check_speed, Model};
-use super::outputs::Outputs;
+use super::outputs::{OutputGroup, Outputs};
 use super::rails::RailsAlong;
 use crate::solver::{Integrator, SolveError, SolverState, Stats};
 use crate::track::irregularity::RailWindow;
@@ -41,6 +41,9 @@ pub struct Locomotive {
     /// Scratch for an evaluation made only to refresh the outputs.
     dy: Vec<f64>,
     outputs: Outputs,
+    /// The groups of `outputs` that are those of the current time, state and inputs (`None`:
+    /// none since the last step or change).
+    current: Option<OutputGroup>,
 }
 
 impl Locomotive {
@@ -53,30 +56,42 @@ impl Locomotive {
             ig,
             dy: vec![0.0; STATES],
             outputs: Outputs::default(),
+            current: None,
         };
-        me.refresh()?;
+        me.refresh_outputs(OutputGroup::Resistances)?;
         Ok(me)
     }
 
-    /// Fills the outputs from the model's report of its last evaluation. After a step that
-    /// evaluation is the integrator's derivative at the new state (no extra work, the cached
-    /// derivative stays valid); otherwise (after construction, restore or new inputs) the
-    /// model is evaluated once at the current state, leaving the integrator untouched.
-    fn refresh(&mut self) -> Result<(), VehicleError> {
-        if !self.ig.last_evaluation_is_current() {
+    /// Makes the outputs of `group` (and the groups before it) current and returns them:
+    /// nothing to do when they already are; [`OutputGroup::State`] reads the state;
+    /// [`OutputGroup::Forces`] takes the model's report of its last evaluation, which after a
+    /// step is the integrator's derivative at the new state (no extra work), and otherwise
+    /// (after construction, restore, new inputs or an interpolated communication point)
+    /// evaluates the model once at the current state, leaving the integrator untouched;
+    /// [`OutputGroup::Resistances`] adds eqs. (12) and (2).
+    pub fn refresh_outputs(&mut self, group: OutputGroup) -> Result<&Outputs, VehicleError> {
+        if self.current.is_some_and(|c| c >= group) {
+            return Ok(&self.outputs);
+        }
+        if group > OutputGroup::State && !self.ig.last_evaluation_is_current() {
             self.ig.evaluate_current(&mut self.dy)?;
         }
         let t = self.ig.t();
         let stats = self.ig.stats();
-        let mut out = self
-            .ig
+        self.ig
             .system()
-            .outputs(t, self.ig.y())
+            .write_outputs(t, self.ig.y(), group, &mut self.outputs)
             .map_err(|failure| VehicleError::Solve(SolveError::System { t, failure }))?;
-        out.solver_steps = stats.accepted;
-        out.rhs_evaluations = stats.rhs_evaluations;
-        self.outputs = out;
-        Ok(())
+        self.outputs.solver_steps = stats.accepted;
+        self.outputs.rhs_evaluations = stats.rhs_evaluations;
+        self.current = Some(group);
+        Ok(&self.outputs)
+    }
+
+    /// The model for a change of its inputs: the outputs are no longer current.
+    fn system_mut(&mut self) -> &mut Model {
+        self.current = None;
+        self.ig.system_mut()
     }
 
     /// Time \[s\].
@@ -96,7 +111,7 @@ impl Locomotive {
     pub fn set_speed(&mut self, v: f64) -> Result<(), VehicleError> {
         let v = check_speed(v)?;
         let t = self.ig.t();
-        let m = self.ig.system_mut();
+        let m = self.system_mut();
         m.s_ref = m.distance(t);
         m.t_ref = t;
         m.v = v;
@@ -119,7 +134,7 @@ impl Locomotive {
                 rule: "finite",
             });
         }
-        self.ig.system_mut().torque[i] = torque;
+        self.system_mut().torque[i] = torque;
         Ok(())
     }
 
@@ -132,7 +147,7 @@ impl Locomotive {
         dy: f64,
         dz: f64,
     ) -> Result<(), VehicleError> {
-        let rails = &mut self.ig.system_mut().rails;
+        let rails = &mut self.system_mut().rails;
         let mut next = *rails;
         next.set_dy(i, side, dy)?;
         next.set_dz(i, side, dz)?;
@@ -142,14 +157,14 @@ impl Locomotive {
 
     /// Replaces all rail displacements, with their rates if any (see [`RailDisplacements`]).
     pub fn set_rails(&mut self, rails: RailDisplacements) {
-        self.ig.system_mut().rails = rails;
+        self.system_mut().rails = rails;
     }
 
     /// The rails along the track beyond the point inputs ([`RailsAlong`]): what the model
     /// evaluates at each wheelset's own track position at every evaluation. Not part of a
     /// [`Snapshot`]: a restored locomotive keeps the rails it has.
     pub fn rails_along_mut(&mut self) -> &mut RailsAlong {
-        &mut self.ig.system_mut().along
+        &mut self.system_mut().along
     }
 
     /// Hands over each wheelset's rail window (see [`RailsAlong::windows`]). Windows that
@@ -162,10 +177,11 @@ impl Locomotive {
             .along
             .windows
             .is_some_and(|old| old.iter().zip(&windows).all(|(a, b)| a.agrees_with(b)));
+        self.current = None;
         let m = if same {
             self.ig.system_mut_keeping_evaluations()
         } else {
-            self.ig.system_mut()
+            self.system_mut()
         };
         m.along.windows = Some(windows);
     }
@@ -185,15 +201,23 @@ impl Locomotive {
         self.wheelset_positions().map(|x| s + x)
     }
 
-    /// Integrates to time `t` \[s\] and refreshes the outputs. On an error the model stays at
-    /// the last successful time ([`Locomotive::time`]).
+    /// Integrates to time `t` \[s\] and refreshes all outputs. On an error the model stays
+    /// at the last successful time ([`Locomotive::time`]).
     pub fn advance_to(&mut self, t: f64) -> Result<Stats, VehicleError> {
-        let stats = self.ig.advance_to(t)?;
-        self.refresh()?;
+        let stats = self.advance(t)?;
+        self.refresh_outputs(OutputGroup::Resistances)?;
         Ok(stats)
     }
 
-    /// The outputs at the current time.
+    /// Integrates to time `t` \[s\] and leaves the outputs to
+    /// [`Locomotive::refresh_outputs`]. On an error the model stays at the last successful
+    /// time ([`Locomotive::time`]).
+    pub fn advance(&mut self, t: f64) -> Result<Stats, VehicleError> {
+        self.current = None;
+        Ok(self.ig.advance_to(t)?)
+    }
+
+    /// The outputs as last refreshed ([`Locomotive::advance_to`] refreshes them all).
     pub fn outputs(&self) -> &Outputs {
         &self.outputs
     }
@@ -230,6 +254,7 @@ impl Locomotive {
             m.torque = i.torque;
             m.rails = i.rails;
         })?;
-        self.refresh()
+        self.current = None;
+        self.refresh_outputs(OutputGroup::Resistances).map(drop)
     }
 }

@@ -93,12 +93,15 @@
 //!
 //! [`Locomotive::advance_to`] takes the outputs from the model's record of its last
 //! evaluation, which after a step is the integrator's derivative at the new state; only after
-//! construction, restore or an `advance_to` that took no step with new inputs is the model
+//! construction, restore, new inputs or at an interpolated communication point is the model
 //! evaluated once more, without touching the integrator
 //! ([`crate::solver::Integrator::evaluate_current`]). What only the outputs need is left out
 //! of the evaluation: the resistances against bogie rotation of eqs. (12) and (2) are computed
 //! from the recorded pose and loads when the outputs are read
-//! ([`crate::suspension::BogieSecondary::resistances`]).
+//! ([`crate::suspension::BogieSecondary::resistances`]). [`Locomotive::advance`] integrates
+//! without refreshing, and [`Locomotive::refresh_outputs`] computes the outputs group by group
+//! ([`OutputGroup`]: the state alone, what an evaluation gives, the resistances) when they are
+//! read.
 //!
 //! The contact and Hertz tables compute a node the first time an interpolation needs it and
 //! keep it ([`crate::contact::ContactTable`]), bit-identical to an eager table; the default
@@ -153,4 +156,6 @@ pub use config::{Limits, SpeedHold, VehicleConfig};
 pub use error::{Failure, VehicleError};
 pub use locomotive::{Inputs, Locomotive, Snapshot};
 pub use model::{Model, Preloads};
-pub use outputs::{BogieOutputs, Outputs, SpringOutputs, WheelOutputs, WheelsetOutputs};
+pub use outputs::{
+    BogieOutputs, OutputGroup, Outputs, SpringOutputs, WheelOutputs, WheelsetOutputs,
+};

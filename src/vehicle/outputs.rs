@@ -5,6 +5,19 @@ use super::layout::{self, DOF, WHEELSETS};
 use super::model::Model;
 use super::params::{BOGIES, SECONDARY_SPRINGS_PER_BOGIE};
 
+/// The outputs in the order of what they cost: each group needs the ones before it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum OutputGroup {
+    /// From the state alone: time, distance s, speed, the body's lateral displacement and
+    /// roll, the wheelsets' lateral displacement, yaw and spin rate, the solver's counters.
+    State,
+    /// What one evaluation of the equations of motion gives: wheel forces, spring/pad
+    /// states, bogie yaw β, lateral-stop and hold forces.
+    Forces,
+    /// The resistances against bogie rotation, eqs. (12) and (2) (γ, γ_linear).
+    Resistances,
+}
+
 /// One wheel: rail-on-wheel force in track axes (x forward, y left, z up).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct WheelOutputs {
@@ -95,14 +108,54 @@ impl Model {
         self.v / self.pre.rolling_radius + y[DOF + layout::wheelset(i) + 5]
     }
 
-    /// Outputs from the state `y` at time `t`; the element forces come from the report of
-    /// the evaluation at that state, the resistances against bogie rotation (eqs. 12 and 2)
-    /// are computed here from it (the equations of motion do not need them).
-    pub(super) fn outputs(&self, t: f64, y: &[f64]) -> Result<Outputs, Failure> {
+    /// Writes the outputs of `group` and the groups before it into `out` for the state `y`
+    /// at time `t`: [`OutputGroup::State`] from `y` alone; [`OutputGroup::Forces`] from the
+    /// report of the evaluation at that state (the caller evaluates first);
+    /// [`OutputGroup::Resistances`] computes eqs. (12) and (2) from that report (the equations
+    /// of motion do not need them).
+    pub(super) fn write_outputs(
+        &self,
+        t: f64,
+        y: &[f64],
+        group: OutputGroup,
+        out: &mut Outputs,
+    ) -> Result<(), Failure> {
+        out.time = t;
+        out.s = self.distance(t) + y[layout::BODY];
+        out.v = self.v;
+        out.body_y = y[layout::BODY + 1];
+        out.body_roll = y[layout::BODY + 3];
+        for (i, ws) in out.wheelsets.iter_mut().enumerate() {
+            let o = layout::wheelset(i);
+            (ws.y, ws.yaw, ws.omega) = (y[o + 1], y[o + 4], self.spin_rate(i, y));
+        }
+        if group == OutputGroup::State {
+            return Ok(());
+        }
         let rep = &self.report;
-        let mut resistances = [(0.0, 0.0); BOGIES];
-        for (b, r) in resistances.iter_mut().enumerate() {
-            *r = self
+        for (ws, wheels) in out.wheelsets.iter_mut().zip(&rep.wheels) {
+            ws.wheels = wheels.map(|[x, y, q]| WheelOutputs { x, y, q, yq: y / q });
+            ws.sum_y = ws.wheels[0].y + ws.wheels[1].y;
+        }
+        for (b, bo) in out.bogies.iter_mut().enumerate() {
+            let sec = &rep.secondary[b];
+            bo.beta = rep.beta[b];
+            bo.stop_force = rep.stop_force[b];
+            for (k, sp) in bo.springs.iter_mut().enumerate() {
+                *sp = SpringOutputs {
+                    delta: sec.springs[k].delta,
+                    phi: sec.springs[k].phi,
+                    f: sec.springs[k].f,
+                    fz: rep.spring_fz[b][k],
+                };
+            }
+        }
+        out.hold_force = rep.hold_force;
+        if group == OutputGroup::Forces {
+            return Ok(());
+        }
+        for (b, bo) in out.bogies.iter_mut().enumerate() {
+            (bo.gamma, bo.gamma_linear) = self
                 .secondary
                 .resistances(&rep.secondary_pose[b], &rep.spring_fz[b], &rep.secondary[b])
                 .map_err(|reason| Failure::Secondary {
@@ -110,43 +163,6 @@ impl Model {
                     reason,
                 })?;
         }
-        let wheelsets = core::array::from_fn(|i| {
-            let o = layout::wheelset(i);
-            let wheels = rep.wheels[i].map(|[x, y, q]| WheelOutputs { x, y, q, yq: y / q });
-            WheelsetOutputs {
-                wheels,
-                sum_y: wheels[0].y + wheels[1].y,
-                y: y[o + 1],
-                yaw: y[o + 4],
-                omega: self.spin_rate(i, y),
-            }
-        });
-        let bogies = core::array::from_fn(|b| {
-            let sec = &rep.secondary[b];
-            BogieOutputs {
-                beta: rep.beta[b],
-                gamma: resistances[b].0,
-                gamma_linear: resistances[b].1,
-                springs: core::array::from_fn(|k| SpringOutputs {
-                    delta: sec.springs[k].delta,
-                    phi: sec.springs[k].phi,
-                    f: sec.springs[k].f,
-                    fz: rep.spring_fz[b][k],
-                }),
-                stop_force: rep.stop_force[b],
-            }
-        });
-        Ok(Outputs {
-            time: t,
-            s: self.distance(t) + y[layout::BODY],
-            v: self.v,
-            wheelsets,
-            bogies,
-            body_y: y[layout::BODY + 1],
-            body_roll: y[layout::BODY + 3],
-            hold_force: rep.hold_force,
-            solver_steps: 0,
-            rhs_evaluations: 0,
-        })
+        Ok(())
     }
 }

@@ -85,6 +85,7 @@ def main(archive, loco, oscillator):
           f"{(1 / 50 - others / 1e-2) * 1e3:.1f} ms per simulated second")
     print("  (real-time factors after the initialization and first step, timed apart)")
     for step in (1e-2, 1e-3):
+        _, w_floor = timed(alone(oscillator, "osc", step, {}), step)
         init_alone, w_alone = timed(alone(loco, "loco", step, loco_values), step)
         walls, case = None, "default experiment"
         for overrides in ({}, {"track.scale": 0.0}):
@@ -101,6 +102,9 @@ def main(archive, loco, oscillator):
               f"{sim / w_sys:.1f}x real time, initialization {init_sys:.2f} s; FlexiLoco "
               f"alone {w_alone:.2f} s, {sim / w_alone:.1f}x, initialization {init_alone:.2f} s;"
               f" the coupling costs {(w_sys - w_alone) / (sim / step) * 1e6:.1f} µs per step")
+        print(f"        floor (LinearOscillator alone, same step) {w_floor:.3f} s, "
+              f"{sim / w_floor:.0f}x: coupled system / floor = {w_sys / w_floor:.1f}, "
+              f"FlexiLoco alone / floor = {w_alone / w_floor:.1f}")
     print(f"  the curve runs of `cargo xtask cosim` ({cosim.CURVE_STOP:.1f} s simulated):")
     for name, step, demand in [("coasting", 1e-2, 0.0), ("full demand", 1e-2, 1.0),
                                ("full demand", 1e-3, 1.0)]:

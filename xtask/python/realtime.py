@@ -3,8 +3,8 @@
 Usage: python realtime.py FlexiLoco.fmu LinearOscillator.fmu
 FlexiLoco runs 20 s on its default track (entry straight, transition, 300 m arc at 60 km/h)
 at communication steps of 10 ms and 1 ms. LinearOscillator (a trivial FMU) runs the same
-number of 1 ms steps: its wall time per step is fmpy's overhead, which caps the real-time
-factor of any model at 1 ms stepping.
+steps in the same run: its wall time is fmpy's own floor, which caps the real-time factor of
+any model; the ratio FlexiLoco / floor is printed beside it.
 """
 
 import os
@@ -31,19 +31,17 @@ def wall(unzipped, step, output):
 
 
 def main(loco, oscillator):
-    print(f"simulate_fmu, {STOP:.0f} s simulated (wall time, real-time factor)")
+    print(f"simulate_fmu, {STOP:.0f} s simulated (wall time, real-time factor); the floor is "
+          "LinearOscillator (a trivial FMU) stepped the same way in the same run")
     dirs = [extract(f, tempfile.mkdtemp()) for f in (loco, oscillator)]
     try:
-        trivial, n = wall(dirs[1], 1e-3, ["x"])
-        per_step = trivial / n
-        print(f"  LinearOscillator, 1 ms: {trivial:.2f} s for {n} steps: fmpy overhead "
-              f"{per_step * 1e6:.1f} µs per step (caps 1 ms stepping at "
-              f"{1e-3 / per_step:.0f}x real time)")
         outputs = ["wheel[1,2].Y", "wheel[1,2].Q", "wheelset[1].y", "bogie[1].gamma", "s"]
         for step in (1e-2, 1e-3):
-            w, n = wall(dirs[0], step, outputs)
-            print(f"  FlexiLoco, {step * 1e3:.0f} ms: {w:.2f} s wall, {STOP / w:.1f}x real time "
-                  f"({n} communication points)")
+            floor, n = wall(dirs[1], step, ["x"])
+            w, _ = wall(dirs[0], step, outputs)
+            print(f"  {step * 1e3:.0f} ms ({n} communication points): FlexiLoco {w:.3f} s wall, "
+                  f"{STOP / w:.1f}x real time; floor {floor:.3f} s, {STOP / floor:.0f}x "
+                  f"({floor / n * 1e6:.1f} µs per step); FlexiLoco / floor = {w / floor:.2f}")
     finally:
         for d in dirs:
             shutil.rmtree(d, ignore_errors=True)

@@ -4,6 +4,7 @@ Usage: python round_trip.py FMU... ; prints the median and the 10 % / 90 % quant
 per FMU. All inputs are set and all outputs read each step, as a co-simulation master does.
 """
 
+import pathlib
 import shutil
 import statistics
 import sys
@@ -52,13 +53,17 @@ def measure(fmu):
     shutil.rmtree(unzipped, ignore_errors=True)
     q = statistics.quantiles(times, n=10)
     name = md.coSimulation.modelIdentifier
+    median = statistics.median(times)
     print(
-        f"{name:>20}: {len(vin)} inputs, {len(outputs)} outputs: median {statistics.median(times):6.2f} µs"
+        f"{name:>20}: {len(vin)} inputs, {len(outputs)} outputs: median {median:6.2f} µs"
         f"  (10 %: {q[0]:.2f}, 90 %: {q[-1]:.2f}; {STEPS} round trips)"
     )
+    return median
 
 
 if __name__ == "__main__":
-    print("fmpy round trip: setReal(inputs) + doStep(h = 1 ms) + getReal(outputs)")
-    for f in sys.argv[1:]:
-        measure(f)
+    print("fmpy round trip: setReal(inputs) + doStep(h = 1 ms) + getReal(outputs); the last "
+          "FMU is the floor the others are divided by")
+    medians = [measure(f) for f in sys.argv[1:]]
+    for f, m in zip(sys.argv[1:-1], medians):
+        print(f"{pathlib.Path(f).stem:>20}: {m / medians[-1]:.2f} x the floor")

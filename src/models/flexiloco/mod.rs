@@ -21,11 +21,12 @@ use std::path::Path;
 use super::{bind, chosen, irregularity, rail_window};
 use crate::contact::CreepLaw;
 use crate::fmi2::model::{Model, ModelType, Named, Resources, StepError, Values};
+use crate::fmi2::variables::Base;
 use crate::solver::Method;
 use crate::suspension::{CharacteristicSource, ForceModel};
 use crate::track::irregularity::RailWindow;
 use crate::track::{CurveDirection, RailDisplacements, TrackParams, WheelSide, WHEELSETS};
-use crate::vehicle::{layout::STATES, Locomotive, Outputs, VehicleConfig};
+use crate::vehicle::{layout::STATES, Locomotive, OutputGroup, Outputs, VehicleConfig};
 use description::{vr, BOGIES, SPRINGS};
 
 pub static TYPE: ModelType = crate::model_type!("FlexiLoco", build, write_resources);
@@ -100,6 +101,7 @@ fn build(values: &Values, resources: &Resources) -> Result<Box<dyn Model>, Strin
         omega_at: description::omega() as usize,
         window,
         stepped: false,
+        written: None,
     };
     me.apply_inputs(values)?;
     me.ramp_from = (me.held.dy, me.held.dz);
@@ -157,6 +159,8 @@ struct Loco {
     window: Option<(usize, [RailWindow; WHEELSETS])>,
     /// Whether a step has been taken (the rail windows must cover the wheels from then on).
     stepped: bool,
+    /// The output groups written into the values since the last step or change.
+    written: Option<OutputGroup>,
 }
 
 impl Loco {
@@ -243,15 +247,17 @@ impl Loco {
         self.moving((dy0, dz0), rates, "rails.ramp:").map(Some)
     }
 
-    /// Integrates to the locomotive time `t` and writes the outputs, the rail inputs moving
-    /// at their derivatives `rates` (by value reference; empty or zero: held). A failed
-    /// integration (lift-off, flange climb, step-size underflow …) leaves the locomotive at
-    /// the last time it reached: the outputs are those there, and the step is discarded
-    /// with the reason.
+    /// Integrates to the locomotive time `t`, the rail inputs moving at their derivatives
+    /// `rates` (by value reference; empty or zero: held). The outputs are left to
+    /// [`Model::read_outputs`] after a step with held rails; with moving rails (their rates
+    /// enter the forces) and after a failure they are written here. A failed integration
+    /// (lift-off, flange climb, step-size underflow …) leaves the locomotive at the last time
+    /// it reached: the outputs are those there, and the step is discarded with the reason.
     fn advance(&mut self, values: &mut Values, rates: &[f64], t: f64) -> Result<(), StepError> {
         let before = self.ramp_from;
         self.apply_inputs(values)?;
         self.state.take();
+        self.written = None;
         let ramps = match self.ramps(rates)? {
             None if self.ramp => self.first_order_hold(before, t)?,
             r => r,
@@ -260,16 +266,28 @@ impl Loco {
             self.loco.set_rails(r);
         }
         let start = self.loco.time();
-        let result = self.loco.advance_to(t).map(drop).map_err(|e| {
-            let reached = self.loco.time();
+        let mut result = self
+            .loco
+            .advance(t)
+            .map(drop)
+            .map_err(|e| StepError::Discard {
+                reason: e.to_string(),
+                reached: self.loco.time() - start,
+            });
+        if result.is_err() || ramps.is_some() {
             // Outputs at the time reached (its state was accepted, so it evaluates).
-            let refreshed = self.loco.advance_to(reached).err();
-            let also = refreshed.map_or(String::new(), |r| format!("; outputs not refreshed: {r}"));
-            StepError::Discard {
-                reason: format!("{e}{also}"),
-                reached: reached - start,
+            if let Err(r) = self.loco.refresh_outputs(OutputGroup::Resistances) {
+                result = Err(match result {
+                    Err(StepError::Discard { reason, reached }) => StepError::Discard {
+                        reason: format!("{reason}; outputs not refreshed: {r}"),
+                        reached,
+                    },
+                    _ => StepError::Error(format!("outputs at the step's end: {r}")),
+                });
             }
-        });
+            write_outputs(self.loco.outputs(), self.omega_at, values);
+            self.written = Some(OutputGroup::Resistances);
+        }
         if let Some(mut r) = ramps {
             // Held from here at the values reached (the glue moves the inputs alike).
             r.settle(self.loco.time());
@@ -280,8 +298,45 @@ impl Loco {
         if self.loco.time() > start {
             self.ramp_from = (self.held.dy, self.held.dz);
         }
-        write_outputs(self.loco.outputs(), self.omega_at, values);
         result
+    }
+
+    /// The output group `vr` of `base` belongs to (`None`: not an output).
+    fn group(&self, base: Base, vr: u32) -> Option<OutputGroup> {
+        let in_block = |first: u32, len: u32| (first..first + len).contains(&vr);
+        let per_wheelset = 3 * WHEELSETS as u32;
+        match base {
+            Base::Integer if [vr::SOLVER_STEPS, vr::SOLVER_EVALUATIONS].contains(&vr) => {
+                Some(OutputGroup::State)
+            }
+            Base::Real if in_block(vr::WHEEL_OUT, 4 * 2 * WHEELSETS as u32) => {
+                Some(OutputGroup::Forces)
+            }
+            // Per wheelset: ΣY (forces), y and yaw (state).
+            Base::Real if in_block(vr::WHEELSET_OUT, per_wheelset) => {
+                Some(match (vr - vr::WHEELSET_OUT) % 3 {
+                    0 => OutputGroup::Forces,
+                    _ => OutputGroup::State,
+                })
+            }
+            Base::Real if in_block(self.omega_at as u32, WHEELSETS as u32) => {
+                Some(OutputGroup::State)
+            }
+            // Per bogie: β (forces), γ and γ_linear (resistances).
+            Base::Real if in_block(vr::BOGIE_OUT, 3 * BOGIES) => {
+                Some(match (vr - vr::BOGIE_OUT) % 3 {
+                    0 => OutputGroup::Forces,
+                    _ => OutputGroup::Resistances,
+                })
+            }
+            Base::Real if in_block(vr::SPRING_OUT, 4 * SPRINGS * BOGIES) => {
+                Some(OutputGroup::Forces)
+            }
+            Base::Real if [vr::BODY_Y, vr::BODY_ROLL, vr::S].contains(&vr) => {
+                Some(OutputGroup::State)
+            }
+            _ => None,
+        }
     }
 }
 
@@ -308,6 +363,8 @@ fn write_outputs(o: &Outputs, omega_at: usize, values: &mut Values) {
     out[vr::BODY_ROLL as usize] = o.body_roll;
     out[vr::S as usize] = o.s;
     values.integer[vr::SOLVER_STEPS as usize] = i32::try_from(o.solver_steps).unwrap_or(i32::MAX);
+    values.integer[vr::SOLVER_EVALUATIONS as usize] =
+        i32::try_from(o.rhs_evaluations).unwrap_or(i32::MAX);
 }
 
 impl Model for Loco {
@@ -315,7 +372,28 @@ impl Model for Loco {
         let t = self.loco.time();
         self.advance(values, &[], t).map_err(|e| match e {
             StepError::Error(e) | StepError::Discard { reason: e, .. } => e,
-        })
+        })?;
+        self.read_outputs(values, Base::Real, &[vr::BOGIE_OUT + 1])
+    }
+
+    fn lazy_outputs(&self) -> bool {
+        true
+    }
+
+    fn read_outputs(&mut self, values: &mut Values, base: Base, vrs: &[u32]) -> Result<(), String> {
+        let Some(group) = vrs.iter().filter_map(|&vr| self.group(base, vr)).max() else {
+            return Ok(());
+        };
+        if self.written.is_some_and(|w| w >= group) {
+            return Ok(());
+        }
+        let o = self
+            .loco
+            .refresh_outputs(group)
+            .map_err(|e| e.to_string())?;
+        write_outputs(o, self.omega_at, values);
+        self.written = Some(group);
+        Ok(())
     }
 
     fn step(
