@@ -96,31 +96,42 @@ fn harmonic_conicity_of_the_default_pair_is_close_to_en_15302s() {
     assert!((h / en - 1.0).abs() < 0.05, "{h} vs {en}");
 }
 
-/// Measurement: the linearised reduced systems against the closed forms. The harmonic
-/// linearisation of the lateral column alone (height and roll held) gives the free
-/// wheelset's kinematic mode 12 % above Klingel's frequency and the rigid bogie's
-/// wavelength 16 % short at 3 mm; printed, not asserted.
+/// Klingel's frequency of a free wheelset at `v` \[m/s\] and its linearised kinematic
+/// frequency \[Hz\].
+fn free_wheelset_linearised(cfg: &VehicleConfig, v: f64) -> (f64, f64) {
+    let mut w = WheelsetCarrier::free_wheelset(cfg, v).unwrap();
+    let (b0, r0) = w.contact_geometry().unwrap();
+    let f = frequency(kinematic(&w.eigenvalues(DEFAULT_AMPLITUDE).unwrap()));
+    (v / (2.0 * PI) * (conicity(cfg) / (r0 * b0)).sqrt(), f)
+}
+
 #[test]
-#[ignore]
-fn linearised_reduced_systems_against_the_closed_forms() {
+fn linearised_free_wheelset_runs_at_klingels_frequency() {
+    let cfg = VehicleConfig::default();
+    for v in [5.0, 10.0] {
+        let (klingel, f) = free_wheelset_linearised(&cfg, v);
+        println!("free wheelset linearised, {v} m/s: {f:.4} Hz, Klingel {klingel:.4} Hz");
+        assert!(
+            (f / klingel - 1.0).abs() < 0.05,
+            "{v} m/s: {f} vs {klingel}"
+        );
+    }
+}
+
+#[test]
+fn linearised_rigid_bogie_runs_at_its_kinematic_wavelength() {
     let cfg = VehicleConfig::default();
     let lambda = conicity(&cfg);
     for v in [5.0, 10.0] {
-        let mut w = WheelsetCarrier::free_wheelset(&cfg, v).unwrap();
-        let (b0, r0) = w.contact_geometry().unwrap();
-        let f = frequency(kinematic(&w.eigenvalues(DEFAULT_AMPLITUDE).unwrap()));
-        let klingel = v / (2.0 * PI) * (lambda / (r0 * b0)).sqrt();
-        println!(
-            "free wheelset, {v} m/s: linear {f:.4} Hz, Klingel {klingel:.4} Hz, ratio {:.3}",
-            f / klingel
-        );
         let mut b = WheelsetCarrier::rigid_bogie(&cfg, v).unwrap();
+        let (b0, r0) = b.contact_geometry().unwrap();
         let a = b.half_wheelbase();
-        let wl = v / frequency(kinematic(&b.eigenvalues(DEFAULT_AMPLITUDE).unwrap()));
+        let wavelength = v / frequency(kinematic(&b.eigenvalues(DEFAULT_AMPLITUDE).unwrap()));
         let closed = 2.0 * PI * (r0 * b0 / lambda * (1.0 + (a / b0).powi(2))).sqrt();
-        println!(
-            "rigid bogie, {v} m/s: linear {wl:.2} m, closed form {closed:.2} m, ratio {:.3}",
-            wl / closed
+        println!("rigid bogie linearised, {v} m/s: {wavelength:.2} m, closed form {closed:.2} m");
+        assert!(
+            (wavelength / closed - 1.0).abs() < 0.10,
+            "{v} m/s: {wavelength} vs {closed}"
         );
     }
 }

@@ -17,13 +17,20 @@
 //! # The contact at an equivalent conicity
 //! The rolling-radius difference Δr(y) of S1002 on 60E1 1:40 is not smooth at the centred
 //! position (the tread contact jumps across the wheel 0.3 mm off centre), so its tangent
-//! there says nothing about hunting of some millimetres. The columns of the four wheelsets'
-//! lateral displacements are therefore linearised harmonically at an amplitude `A`
-//! (default 3 mm, [`DEFAULT_AMPLITUDE`]):
-//! `column = 1/(π·A) · ∫₀^{2π} f(y0 + A·sin θ·e_j)·sin θ dθ` on 32 points
-//! ([`linearise::Harmonic`]), the first harmonic of every force the displacement produces —
-//! rolling-radius difference, contact-angle (gravitational) stiffness, the suspension's
-//! linear forces — evaluated by the same contact code. That is the principle of EN 15302's
+//! there says nothing about hunting of some millimetres. Each wheelset's lateral
+//! displacement is therefore linearised harmonically at an amplitude `A` (default 3 mm,
+//! [`DEFAULT_AMPLITUDE`]) along a cycle on which its stiff contact states settle
+//! ([`wheelset_cycle`], [`linearise::Harmonic`]): at every point of
+//! `y = A·sin θ` (32 points) the wheelset's height and roll take their quasi-static
+//! vertical and roll balance and its spin rate rolls without net longitudinal creep, so that
+//! the wheel loads stay the static ones instead of the elastic contact's penetration
+//! swinging with `y`. The lateral column is the first harmonic of every force along that
+//! cycle — rolling-radius difference, contact-angle (gravitational) stiffness, the
+//! suspension's linear forces — evaluated by the same contact code, less the part its
+//! settled states carry; the columns of the wheelset's other positions and velocities (the
+//! creep coefficients) are their tangents averaged over the cycle, not those of the centred
+//! contact alone, whose patches are about twice the size of the inner wheel's on the cycle.
+//! That is the principle of EN 15302's
 //! equivalent conicity (the cone with the same response to a harmonic motion); the
 //! conicity of the pair at the same amplitude ([`crate::contact::conicity::pair_conicity`],
 //! the Klingel wavelength of the rigid Δr) is reported beside the result
@@ -54,7 +61,7 @@ use std::fmt;
 use nalgebra::DMatrix;
 
 pub use eigen::{EigenError, C64};
-pub use linearise::Harmonic;
+pub use linearise::{Harmonic, LineariseError};
 pub use tracking::{critical, track, Branch};
 pub use wheelsets::WheelsetCarrier;
 
@@ -79,6 +86,13 @@ pub enum ModalError {
     Build(VehicleError),
     /// The equations of motion failed at a perturbed state.
     Evaluation(Failure),
+    /// The contact states did not settle at a point of a harmonic cycle.
+    Unsettled {
+        /// Index of the harmonic state.
+        state: usize,
+        /// Its value at that point.
+        value: f64,
+    },
     /// The eigenvalue problem failed.
     Eigen(EigenError),
     /// An option breaks its rule.
@@ -97,6 +111,10 @@ impl fmt::Display for ModalError {
         match self {
             Self::Build(e) => write!(f, "{e}"),
             Self::Evaluation(e) => write!(f, "linearisation: {e}"),
+            Self::Unsettled { state, value } => write!(
+                f,
+                "linearisation: the contact states did not settle at state {state} = {value}"
+            ),
             Self::Eigen(e) => write!(f, "eigenvalues: {e}"),
             Self::Invalid { name, value, rule } => write!(f, "{name} = {value}: must be {rule}"),
         }
@@ -113,6 +131,14 @@ impl From<VehicleError> for ModalError {
 impl From<EigenError> for ModalError {
     fn from(e: EigenError) -> Self {
         Self::Eigen(e)
+    }
+}
+impl From<LineariseError<Failure>> for ModalError {
+    fn from(e: LineariseError<Failure>) -> Self {
+        match e {
+            LineariseError::Rhs(e) => e.into(),
+            LineariseError::Unsettled { state, value } => Self::Unsettled { state, value },
+        }
     }
 }
 impl From<RhsError<Failure>> for ModalError {
@@ -216,6 +242,23 @@ pub fn harmonic_conicity(pair: &WheelRail, amplitude: f64) -> Option<f64> {
     Some(sum / (linearise::HARMONIC_POINTS as f64 * amplitude))
 }
 
+/// The harmonic linearisation of wheelset `i`'s lateral displacement at `amplitude` \[m\]:
+/// its height, roll and spin rate settle along the cycle (the stiff contact's vertical and
+/// roll balance and the rolling without net longitudinal creep), and the columns of its
+/// other positions and velocities are averaged over the cycle ([`Harmonic`]).
+pub fn wheelset_cycle(i: usize, amplitude: f64) -> Harmonic {
+    let o = layout::wheelset(i);
+    Harmonic {
+        state: o + 1,
+        amplitude,
+        followers: vec![o + 2, o + 3, DOF + o + 5],
+        averaged: [o, o + 4, o + 5]
+            .into_iter()
+            .chain((0..5).map(|k| DOF + o + k))
+            .collect(),
+    }
+}
+
 /// Linear modal analysis of one vehicle configuration at any speed.
 #[derive(Debug, Clone)]
 pub struct ModalAnalysis {
@@ -278,13 +321,7 @@ impl ModalAnalysis {
             })
             .collect();
         let harmonic: Vec<Harmonic> = (0..WHEELSETS)
-            .map(|i| {
-                let o = layout::wheelset(i);
-                Harmonic {
-                    state: o + 1,
-                    amplitude: self.amplitude,
-                }
-            })
+            .map(|i| wheelset_cycle(i, self.amplitude))
             .collect();
         Ok(linearise::jacobian(&mut model, 0.0, &y, &steps, &harmonic)?)
     }

@@ -97,7 +97,9 @@ impl WheelsetCarrier {
     }
 
     /// All eigenvalues about the equilibrium (the zero state), the lateral displacement
-    /// linearised harmonically at `amplitude` \[m\] as in [`super::ModalAnalysis`].
+    /// linearised harmonically at `amplitude` \[m\] as in [`super::ModalAnalysis`]: the
+    /// wheelsets' heights, rolls and spin rates settle along the cycle, every other column
+    /// is averaged over it ([`Harmonic`]).
     pub fn eigenvalues(&mut self, amplitude: f64) -> Result<Vec<C64>, ModalError> {
         let n = self.dim();
         let p = n / 2;
@@ -105,9 +107,18 @@ impl WheelsetCarrier {
         let steps: Vec<f64> = (0..n)
             .map(|j| linearise::step(0.0, if j < p { 1e-3 } else { 1e-2 }))
             .collect();
+        let followers: Vec<usize> = (0..self.x.len())
+            .flat_map(|k| {
+                let o = 2 + 3 * k;
+                [o, o + 1, p + o + 2]
+            })
+            .collect();
+        let averaged = (1..n).filter(|j| !followers.contains(j)).collect();
         let h = [Harmonic {
             state: 0,
             amplitude,
+            followers,
+            averaged,
         }];
         let jac = linearise::jacobian(self, 0.0, &y, &steps, &h)?;
         Ok(eigen::eigenvalues(&jac)?)
