@@ -303,7 +303,9 @@ const METHOD: &str = "## Method\n\n\
   function, 32 points on the circle) at the amplitude above: every force the displacement \
   produces, by the same contact code, as its first harmonic — EN 15302's principle of the \
   equivalent conicity, so that the S1002/60E1 kink at the centred position does not decide the \
-  result.\n\
+  result. Along the cycle each wheelset's height and roll settle in their quasi-static \
+  balance and its spin rate rolls without net longitudinal creep (the wheel loads stay the \
+  static ones); the columns of its other states are their tangents averaged over the cycle.\n\
 * Eigenvalues from the real Schur decomposition (nalgebra), eigenvectors by inverse \
   iteration; frequency Im λ/2π, damping ratio −Re λ/|λ|. Label: the coordinate with the \
   largest share of the mode's kinetic energy (bodies of one kind named together when another \
