@@ -63,6 +63,9 @@ pub enum SolveError<F> {
         /// Steps taken in the call.
         steps: u64,
     },
+    /// The system's Jacobian structure ([`crate::solver::OdeSystem::jacobian_rows`]) is
+    /// malformed (the reason).
+    InvalidStructure(String),
     /// The system reported a failure.
     System {
         /// Time of the evaluation that failed \[s\].
@@ -109,6 +112,7 @@ impl<F: fmt::Display> fmt::Display for SolveError<F> {
             Self::TooManySteps { t, steps } => {
                 write!(f, "{steps} steps taken, stopped at t = {t} s")
             }
+            Self::InvalidStructure(reason) => write!(f, "Jacobian structure: {reason}"),
             Self::System { t, failure } => write!(f, "at t = {t} s: {failure}"),
         }
     }

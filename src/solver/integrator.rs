@@ -6,6 +6,7 @@
 //! `β = 0.2/k`, `α = 1/k − 0.75β` (0.17 and 0.04 for Dormand–Prince); after a rejection the
 //! step does not grow.
 
+use super::colouring::Colouring;
 use super::options::{Method, SolverOptions};
 use super::rosenbrock::{Transformed, ROS34PW2, STAGES};
 use super::tableau::Tableau;
@@ -33,7 +34,8 @@ pub struct Stats {
     /// Right-hand-side evaluations, those for Jacobians and [`Integrator::evaluate_current`]
     /// included.
     pub rhs_evaluations: u64,
-    /// Finite-difference Jacobians (Rosenbrock-W; each costs `dim` evaluations).
+    /// Finite-difference Jacobians (Rosenbrock-W; each costs one evaluation per colour of
+    /// its columns, `dim` when dense).
     pub jacobian_evaluations: u64,
     /// LU factorisations of the iteration matrix `I − h·γ·J` (Rosenbrock-W).
     pub factorizations: u64,
@@ -189,25 +191,29 @@ impl<S: OdeSystem> Integrator<S> {
                 got: 2 * positions,
             });
         }
+        let colouring = match system.jacobian_rows() {
+            Some(rows) => Colouring::new(dim, rows).map_err(SolveError::InvalidStructure)?,
+            None => Colouring::dense(dim),
+        };
         let (scheme, slots, fsal_slot, linear) = match options.method {
             Method::Auto => (
                 Scheme::Rosenbrock(ROS34PW2.transformed()),
                 (STAGES + 1).max(Method::auto_explicit().stages()),
                 1,
-                Linear::new(dim, positions),
+                Linear::new(dim, positions, colouring),
             ),
             m => match (m.tableau(), m.rosenbrock()) {
                 (Some(t), _) => (
                     Scheme::Explicit(t),
                     t.stages(),
                     t.stages() - 1,
-                    Linear::new(0, 0),
+                    Linear::new(0, 0, Colouring::dense(0)),
                 ),
                 (_, Some(r)) => (
                     Scheme::Rosenbrock(r.transformed()),
                     STAGES + 1,
                     1,
-                    Linear::new(dim, positions),
+                    Linear::new(dim, positions, colouring),
                 ),
                 (None, None) => unreachable!("every method has coefficients"),
             },

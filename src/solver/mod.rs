@@ -21,7 +21,10 @@
 //! evaluates `f` three times inside the step plus once at the accepted new state (that
 //! derivative is the next step's first stage, kept like an FSAL stage). Being a W-method it
 //! keeps order 3 for any approximation of the Jacobian, which the integrator exploits:
-//! * `J` by forward differences (`dim` evaluations, perturbation `√ε·max(|y_j|, atol_j/rtol)`),
+//! * `J` by forward differences (perturbation `√ε·max(|y_j|, atol_j/rtol)`), one evaluation
+//!   per column, or per colour of columns for a system that declares its structure
+//!   ([`OdeSystem::jacobian_rows`], [`colouring::Colouring`]; the locomotive's 120 columns
+//!   take 66),
 //!   kept for [`SolverOptions::jacobian_max_age`] accepted steps (default 200) and evaluated
 //!   afresh at the step's start after a second rejection in a row;
 //! * `W` factorised (LU with partial pivoting, in place, [`linalg::Lu`]) when the Jacobian
@@ -101,6 +104,7 @@
 //! assert!(err.to_string().contains("state below 0.1") && ig.t() < 2.31);
 //! ```
 
+pub mod colouring;
 mod error;
 mod integrator;
 pub mod linalg;
@@ -128,6 +132,15 @@ pub trait OdeSystem {
     /// Writes `f(t, y)` into `dydt` (both of length [`OdeSystem::dim`]). Must not allocate in
     /// the success path.
     fn rhs(&mut self, t: f64, y: &[f64], dydt: &mut [f64]) -> Result<(), RhsError<Self::Failure>>;
+
+    /// Structure of the Jacobian for its finite differences: `rows[j]` lists the rows of
+    /// `∂f/∂y` that column `j` can reach (a superset of its non-zeros at every state). Columns
+    /// with disjoint rows are then perturbed in one evaluation ([`colouring::Colouring`]).
+    /// Called once when the integrator is built. Default `None`: dense, one evaluation per
+    /// column.
+    fn jacobian_rows(&self) -> Option<Vec<Vec<usize>>> {
+        None
+    }
 
     /// Structure for the Rosenbrock-W method's linear algebra: the number `p` of leading
     /// states that are positions whose derivatives are exactly the next `p` states

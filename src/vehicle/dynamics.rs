@@ -159,6 +159,10 @@ impl OdeSystem for Model {
         DOF
     }
 
+    fn jacobian_rows(&self) -> Option<Vec<Vec<usize>>> {
+        Some(super::coupling::jacobian_rows())
+    }
+
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), RhsError<Failure>> {
         let s = self.distance(t);
         let v = self.v;

@@ -136,6 +136,7 @@
 //! ```
 
 pub mod config;
+pub mod coupling;
 mod dynamics;
 pub mod elements;
 pub mod error;

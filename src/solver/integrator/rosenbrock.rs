@@ -3,6 +3,7 @@
 
 use super::step::combine;
 use super::{system_error, Attempt, Integrator, Scheme, Source};
+use crate::solver::colouring::Colouring;
 use crate::solver::linalg::IterationMatrix;
 use crate::solver::rosenbrock::STAGES;
 use crate::solver::{OdeSystem, RhsError, SolveError};
@@ -27,12 +28,16 @@ pub(super) struct Linear {
     /// Solve scratch and the perturbed derivative of the finite differences.
     pub(super) scratch: Vec<f64>,
     pub(super) perturbed: Vec<f64>,
+    /// The columns perturbed together in the finite differences.
+    pub(super) colouring: Colouring,
 }
 
 impl Linear {
-    /// For `n` states of which the first `positions` are positions.
-    pub(super) fn new(n: usize, positions: usize) -> Self {
+    /// For `n` states of which the first `positions` are positions, the Jacobian's columns
+    /// coloured by `colouring`.
+    pub(super) fn new(n: usize, positions: usize, colouring: Colouring) -> Self {
         Self {
+            colouring,
             jacobian: vec![0.0; n * n],
             jacobian_valid: false,
             age: 0,
@@ -52,28 +57,33 @@ impl Linear {
 
 impl<S: OdeSystem> Integrator<S> {
     /// Forward differences at `(t, y)` with stage 0 holding `f(t, y)`: column `j` from a
-    /// perturbation `δ_j = √ε·max(|y_j|, atol_j/rtol)`.
+    /// perturbation `δ_j = √ε·max(|y_j|, atol_j/rtol)`, the columns of one colour
+    /// ([`Colouring`]) perturbed in one evaluation, each writing only the rows it reaches.
     fn evaluate_jacobian(&mut self) -> Result<(), SolveError<S::Failure>> {
         let (n, t) = (self.dim, self.t_step);
         let scale = f64::EPSILON.sqrt();
         let rt = self.options.rel_tolerance;
         self.y_stage.copy_from_slice(&self.y);
-        for j in 0..n {
-            let yj = self.y[j];
-            self.y_stage[j] = yj + scale * yj.abs().max(self.atol[j] / rt);
-            let delta = self.y_stage[j] - yj;
+        let lin = &mut self.linear;
+        for colour in lin.colouring.colours() {
+            for &j in colour {
+                let yj = self.y[j];
+                self.y_stage[j] = yj + scale * yj.abs().max(self.atol[j] / rt);
+            }
             self.stats.rhs_evaluations += 1;
             self.last_eval_current = false;
-            let lin = &mut self.linear;
             self.system
                 .rhs(t, &self.y_stage, &mut lin.perturbed)
                 .map_err(|e| system_error(t, e))?;
             if let Some(index) = lin.perturbed.iter().position(|v| !v.is_finite()) {
                 return Err(SolveError::NonFiniteDerivative { t, index });
             }
-            self.y_stage[j] = yj;
-            for (i, (p, f)) in lin.perturbed.iter().zip(&self.k[..n]).enumerate() {
-                lin.jacobian[i * n + j] = (p - f) / delta;
+            for &j in colour {
+                let delta = self.y_stage[j] - self.y[j];
+                self.y_stage[j] = self.y[j];
+                for &i in lin.colouring.rows(j) {
+                    lin.jacobian[i * n + j] = (lin.perturbed[i] - self.k[i]) / delta;
+                }
             }
         }
         self.stats.jacobian_evaluations += 1;

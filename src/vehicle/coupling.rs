@@ -1,0 +1,59 @@
+//! Which states the force elements couple: the structure of the Jacobian of the equations of
+//! motion, for its coloured finite differences.
+//!
+//! The bodies fall into seven groups: the car body; each bogie frame with its two yaw dampers'
+//! strokes; each wheelset with its traction motor and drive unit (the motor's rotations
+//! follow its frame). Elements act only inside a group and between neighbours: body–frame
+//! (secondary suspension, yaw dampers, lateral stops, traction rod) and frame–wheelset unit
+//! (primary suspension, motor suspension); the wheel–rail contact acts on the wheelset alone
+//! and the track is a function of time. A state of a group therefore reaches the
+//! accelerations and strokes of that group and its neighbours, and a velocity also its own
+//! position's derivative.
+
+use super::layout::{self, DOF, STATES, WHEELSETS};
+use super::params::{BOGIES, WHEELSETS_PER_BOGIE};
+
+/// The degrees of freedom and internal states of each group, and each group's neighbours.
+fn groups() -> Vec<(Vec<usize>, Vec<usize>, Vec<usize>)> {
+    let range = |from: usize, n: usize| (from..from + n).collect::<Vec<_>>();
+    let mut g = vec![(range(layout::BODY, 6), Vec::new(), (1..=BOGIES).collect())];
+    for b in 0..BOGIES {
+        let units = (0..WHEELSETS_PER_BOGIE).map(|k| 1 + BOGIES + WHEELSETS_PER_BOGIE * b + k);
+        g.push((
+            range(layout::frame(b), 6),
+            range(layout::yaw_damper(2 * b), 2),
+            std::iter::once(0).chain(units).collect(),
+        ));
+    }
+    for i in 0..WHEELSETS {
+        let mut dofs = range(layout::wheelset(i), 6);
+        dofs.extend(range(layout::motor(i), 3));
+        dofs.push(layout::drive(i));
+        g.push((dofs, Vec::new(), vec![1 + layout::bogie_of(i)]));
+    }
+    g
+}
+
+/// `rows[j]`: the rows of `∂f/∂y` that state `j` can reach (see the module documentation).
+pub fn jacobian_rows() -> Vec<Vec<usize>> {
+    let g = groups();
+    let mut rows = vec![Vec::new(); STATES];
+    for (dofs, internal, near) in &g {
+        let mut reach: Vec<usize> = Vec::new();
+        for h in std::iter::once(dofs).chain(near.iter().map(|&k| &g[k].0)) {
+            reach.extend(h.iter().map(|d| DOF + d));
+        }
+        reach.extend(internal);
+        for &k in near {
+            reach.extend(&g[k].1);
+        }
+        for &d in dofs {
+            rows[d] = reach.clone();
+            rows[DOF + d] = reach.iter().copied().chain([d]).collect();
+        }
+        for &s in internal {
+            rows[s] = reach.clone();
+        }
+    }
+    rows
+}
