@@ -16,18 +16,28 @@ timed apart from the rest:
 * LinearOscillator alone at 1 ms: its wall time per step is libcosim's per-step overhead for
   one FMU (set inputs, doStep, get outputs through FMI Library, algorithm bookkeeping);
 * TrackIrregularity and TractionDrive alone at 10 ms with the archive's values: what the
-  coupled system spends outside FlexiLoco, and so what 50x real time leaves for FlexiLoco.
+  coupled system spends outside FlexiLoco, and so what 50x real time leaves for FlexiLoco;
+* FlexiLoco alone on its own default experiment (the curve entry, 20 s) at 10 ms in
+  libcosim beside the same in fmpy's simulate_fmu (reading five outputs), and each of the
+  two importers' floor: LinearOscillator stepped the same way.
 """
 
 import json
 import os
+import shutil
+import tempfile
 import subprocess
 import sys
 import time
 
-from libcosimpy.CosimExecution import CosimExecution
+# numpy's OpenBLAS threads spin after use and would share the one core (see realtime.py).
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+from libcosimpy.CosimExecution import CosimExecution  # noqa: E402
 from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
 from libcosimpy.CosimSlave import CosimLocalSlave
+
+from fmpy import extract, simulate_fmu
 
 from flexiloco import cosim, ssp
 
@@ -105,6 +115,7 @@ def main(archive, loco, oscillator):
         print(f"        floor (LinearOscillator alone, same step) {w_floor:.3f} s, "
               f"{sim / w_floor:.0f}x: coupled system / floor = {w_sys / w_floor:.1f}, "
               f"FlexiLoco alone / floor = {w_alone / w_floor:.1f}")
+    own_default_experiment(loco, oscillator)
     print(f"  the curve runs of `cargo xtask cosim` ({cosim.CURVE_STOP:.1f} s simulated):")
     for name, step, demand in [("coasting", 1e-2, 0.0), ("full demand", 1e-2, 1.0),
                                ("full demand", 1e-3, 1.0)]:
@@ -115,6 +126,32 @@ def main(archive, loco, oscillator):
             continue
         print(f"    {name}, {step * 1e3:g} ms: {walls[1]:.2f} s wall, "
               f"{(cosim.CURVE_STOP - step) / walls[1]:.1f}x real time")
+
+
+def own_default_experiment(loco, oscillator, step=1e-2):
+    """FlexiLoco's own default experiment in libcosim and in fmpy, each beside its floor."""
+    print(f"  FlexiLoco alone, its own default experiment (curve entry), {step * 1e3:g} ms:")
+    sim = STOP - step
+    walls = {}
+    for name, fmu in (("FlexiLoco", loco), ("LinearOscillator", oscillator)):
+        _, walls[("libcosim", name)] = timed(alone(fmu, "x", step, {}), step)
+        work = extract(fmu, tempfile.mkdtemp())
+        try:
+            output = ["wheel[1,2].Y", "wheel[1,2].Q", "wheelset[1].y", "bogie[1].gamma", "s"]
+            output = output if name == "FlexiLoco" else ["x"]
+            t0 = time.perf_counter()
+            simulate_fmu(work, stop_time=STOP, step_size=step, output_interval=step,
+                         output=output, validate=False)
+            walls[("fmpy", name)] = time.perf_counter() - t0
+        finally:
+            shutil.rmtree(work, ignore_errors=True)
+    for importer in ("libcosim", "fmpy"):
+        w, floor = walls[(importer, "FlexiLoco")], walls[(importer, "LinearOscillator")]
+        print(f"    {importer}: {w:.3f} s wall, {sim / w:.1f}x real time; floor {floor:.3f} s; "
+              f"FlexiLoco / floor = {w / floor:.2f}")
+    ratio = walls[("libcosim", "FlexiLoco")] / walls[("fmpy", "FlexiLoco")]
+    print(f"    libcosim / fmpy = {ratio:.2f} (fmpy's time includes reading the model "
+          "description and instantiating)")
 
 
 def coupled(archive, step, overrides, cpu, stop=STOP):
