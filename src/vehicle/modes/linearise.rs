@@ -201,6 +201,19 @@ fn cycle<S: OdeSystem>(
     Ok(())
 }
 
+/// Settles the followers of `h` at `point` as at a point of its cycle ([`Harmonic`]), from
+/// the values in `point`: the start of a time-domain run on the states the linearisation
+/// assumes. Allocates work vectors.
+pub fn settle_followers<S: OdeSystem>(
+    sys: &mut S,
+    t: f64,
+    point: &mut [f64],
+    steps: &[f64],
+    h: &Harmonic,
+) -> Result<(), LineariseError<S::Failure>> {
+    settle(sys, t, point, steps, h, &mut Work::new(point.len()))
+}
+
 /// Newton's method for the followers of `h` at `point` (their residual rows as
 /// [`Harmonic`] says, the matrix by forward differences with `steps`), from the values in
 /// `point`; converged when every correction is below a thousandth of its state's step.

@@ -259,6 +259,23 @@ pub fn wheelset_cycle(i: usize, amplitude: f64) -> Harmonic {
     }
 }
 
+/// Perturbations of the central differences about the zero state ([`linearise::step`]):
+/// typical sizes of 10 mm/s for the velocities, 1 mm or mrad for the rest.
+fn steps() -> Vec<f64> {
+    (0..STATES)
+        .map(|j| {
+            linearise::step(
+                0.0,
+                if (DOF..2 * DOF).contains(&j) {
+                    1e-2
+                } else {
+                    1e-3
+                },
+            )
+        })
+        .collect()
+}
+
 /// Linear modal analysis of one vehicle configuration at any speed.
 #[derive(Debug, Clone)]
 pub struct ModalAnalysis {
@@ -307,23 +324,37 @@ impl ModalAnalysis {
     /// The Jacobian of the equations of motion about the equilibrium at speed `v` \[m/s\].
     pub fn jacobian(&self, v: f64) -> Result<DMatrix<f64>, ModalError> {
         let mut model = Model::new(&on_straight(&self.cfg, v))?;
-        let y = [0.0; STATES];
-        let steps: Vec<f64> = (0..STATES)
-            .map(|j| {
-                linearise::step(
-                    y[j],
-                    if (DOF..2 * DOF).contains(&j) {
-                        1e-2
-                    } else {
-                        1e-3
-                    },
-                )
-            })
-            .collect();
         let harmonic: Vec<Harmonic> = (0..WHEELSETS)
             .map(|i| wheelset_cycle(i, self.amplitude))
             .collect();
-        Ok(linearise::jacobian(&mut model, 0.0, &y, &steps, &harmonic)?)
+        Ok(linearise::jacobian(
+            &mut model,
+            0.0,
+            &[0.0; STATES],
+            &steps(),
+            &harmonic,
+        )?)
+    }
+
+    /// Settles the wheelsets' heights, rolls and spin rates of the state `y` at speed `v`
+    /// \[m/s\] as the linearisation settles them along its cycles ([`wheelset_cycle`]), all
+    /// other states kept: a start for a time-domain run that does not begin with the
+    /// contact's fast vertical and roll transients.
+    pub fn settle(&self, v: f64, y: &mut [f64]) -> Result<(), ModalError> {
+        let mut model = Model::new(&on_straight(&self.cfg, v))?;
+        let all = Harmonic {
+            followers: (0..WHEELSETS)
+                .flat_map(|i| wheelset_cycle(i, self.amplitude).followers)
+                .collect(),
+            ..wheelset_cycle(0, self.amplitude)
+        };
+        Ok(linearise::settle_followers(
+            &mut model,
+            0.0,
+            y,
+            &steps(),
+            &all,
+        )?)
     }
 
     /// All eigenvalues at speed `v` \[m/s\].
