@@ -32,8 +32,8 @@ pub mod param {
 pub enum SuspensionError {
     /// A parameter or input breaks a rule, e.g. "must be finite and > 0".
     Invalid {
-        /// The parameter (one of [`param`]) or the quantity with its symbol and unit, e.g.
-        /// `"vertical load F_z \[N\]"`.
+        /// The parameter (one of the names in the module `param`) or the quantity with its
+        /// symbol and unit, e.g. `"vertical load F_z \[N\]"`.
         quantity: &'static str,
         /// The value given.
         value: f64,

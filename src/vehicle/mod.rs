@@ -25,7 +25,7 @@
 //! # Force elements
 //! Each force element joins the same physical point of two bodies; it is evaluated in the
 //! lower body's frame ([`joints`]) and gives equal and opposite forces. Parameter names are
-//! those of [`params::VehicleParams::entries`].
+//! those of the catalogue of [`params::VehicleParams`] ([`crate::catalogue::Catalogue::entries`]).
 //!
 //! | element | bodies | count | characteristic | parameters |
 //! |---|---|---|---|---|

@@ -69,7 +69,7 @@ pub(super) enum Source {
 }
 
 /// The rails of a synthesis or file along the track: samples made when first needed and kept
-/// for the last [`KEPT`] grid points (allocates nothing after the first use).
+/// for the last 1024 grid points (allocates nothing after the first use).
 pub struct RailLine {
     source: Source,
     fade_in: Option<FadeIn>,

@@ -12,7 +12,7 @@
 //!
 //! so gauge = dy_left − dy_right and cross level = dz_left − dz_right = 2b θ.
 //!
-//! The rails are sampled on a fixed grid along the track and joined by cubics ([`line`]), so
+//! The rails are sampled on a fixed grid along the track and joined by cubics ([`mod@line`]), so
 //! that every model that has the samples — the synthesis or file itself, or a window of them
 //! handed over by a track model — sees the same rails.
 //!
