@@ -153,10 +153,24 @@ pub fn markdown(i: &Inputs) -> String {
              below for where it does.",
             p, n
         ),
-        _ => "one variant has no critical speed in the range.".to_string(),
+        (None, None) => "neither variant has a critical speed in the range: every mode stays \
+                         damped at this amplitude (the sensitivity below shows where that \
+                         changes), so the paper's finding cannot show here."
+            .to_string(),
+        (p, _) => format!(
+            "only the variant {} has a critical speed in the range.",
+            if p.is_some() {
+                "with pads"
+            } else {
+                "without pads"
+            }
+        ),
     };
     let _ = writeln!(w, "\nLinear result: {finding}\n");
     let _ = writeln!(w, "## The critical mode\n");
+    if crit.iter().all(Option::is_none) {
+        let _ = writeln!(w, "None in the range.\n");
+    }
     let cfgs: Vec<VehicleConfig> = [true, false]
         .iter()
         .map(|&p| variant(p, i.sets).expect("checked before"))
