@@ -308,12 +308,12 @@ fn scalar(w: &mut Xml, v: &Variable) {
 /// Outputs with their direct input dependencies; InitialUnknowns: the outputs (all
 /// `initial="calculated"`), depending on every known (attribute omitted).
 fn model_structure(w: &mut Xml, vars: &[Variable]) {
-    let index = |name: &str| {
-        1 + vars
-            .iter()
-            .position(|v| v.name == name)
-            .expect("checked by check_table")
-    };
+    let by_name: std::collections::HashMap<&str, usize> = vars
+        .iter()
+        .enumerate()
+        .map(|(i, v)| (v.name.as_str(), i + 1))
+        .collect();
+    let index = |name: &str| by_name[name];
     let outputs: Vec<(usize, &Variable)> = vars
         .iter()
         .enumerate()

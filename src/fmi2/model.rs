@@ -1,5 +1,6 @@
 //! The one small trait the glue drives, and the value store it hands to a model.
 
+use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
@@ -60,17 +61,28 @@ impl Values {
 pub struct Named<'a> {
     vars: &'a [Variable],
     values: &'a Values,
+    /// Table index by variable name.
+    by_name: HashMap<&'a str, usize>,
 }
 
 impl<'a> Named<'a> {
-    /// `values` of the table `vars`.
+    /// `values` of the table `vars` (indexes the names once).
     pub fn new(vars: &'a [Variable], values: &'a Values) -> Self {
-        Self { vars, values }
+        let by_name = vars
+            .iter()
+            .enumerate()
+            .map(|(i, v)| (v.name.as_str(), i))
+            .collect();
+        Self {
+            vars,
+            values,
+            by_name,
+        }
     }
 
     /// The index of `name` in the store of its base type, if `name` is of base type `base`.
     fn index(&self, name: &str, base: Base) -> Result<usize, String> {
-        match self.vars.iter().find(|v| v.name == name) {
+        match self.by_name.get(name).map(|&i| &self.vars[i]) {
             Some(v) if v.kind.base() == base => Ok(v.vr as usize),
             Some(v) => Err(format!(
                 "{name} is a {}, not a {}",

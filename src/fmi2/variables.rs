@@ -248,9 +248,15 @@ impl ModelInfo {
 /// start values where required and inside [min, max], output dependencies naming inputs.
 pub fn check_table(vars: &[Variable]) -> Result<(), String> {
     let mut next = [0u32; 4];
-    for (i, v) in vars.iter().enumerate() {
+    let mut names = std::collections::HashSet::with_capacity(vars.len());
+    let inputs: std::collections::HashSet<&str> = vars
+        .iter()
+        .filter(|w| w.causality == Causality::Input)
+        .map(|w| w.name.as_str())
+        .collect();
+    for v in vars {
         let at = |rule: &str| format!("variable {:?}: {rule}", v.name);
-        if vars[..i].iter().any(|w| w.name == v.name) {
+        if !names.insert(v.name.as_str()) {
             return Err(at("name used twice"));
         }
         let slot = &mut next[v.kind.base() as usize];
@@ -290,10 +296,7 @@ pub fn check_table(vars: &[Variable]) -> Result<(), String> {
             }
         }
         for d in &v.depends_on {
-            if !vars
-                .iter()
-                .any(|w| &w.name == d && w.causality == Causality::Input)
-            {
+            if !inputs.contains(d.as_str()) {
                 return Err(at(&format!("depends on {d:?}, which is not an input")));
             }
         }
