@@ -2,6 +2,8 @@
 //! and its GUID, a hash of the description: both follow from the table alone, so the library
 //! and the packaged FMU cannot disagree.
 
+use std::collections::{BTreeSet, HashMap};
+
 use quick_xml::Writer;
 
 use super::units::{BASE_UNITS, UNITS};
@@ -305,15 +307,22 @@ fn scalar(w: &mut Xml, v: &Variable) {
     });
 }
 
-/// Outputs with their direct input dependencies; InitialUnknowns: the outputs (all
-/// `initial="calculated"`), depending on every known (attribute omitted).
+/// Outputs with their direct input dependencies (the attribute omitted where an output
+/// depends on every input); InitialUnknowns: the outputs (all `initial="calculated"`),
+/// depending on every known (attribute omitted).
 fn model_structure(w: &mut Xml, vars: &[Variable]) {
-    let by_name: std::collections::HashMap<&str, usize> = vars
+    let by_name: HashMap<&str, usize> = vars
         .iter()
         .enumerate()
         .map(|(i, v)| (v.name.as_str(), i + 1))
         .collect();
     let index = |name: &str| by_name[name];
+    let all_inputs: BTreeSet<usize> = vars
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Input)
+        .map(|(i, _)| i + 1)
+        .collect();
     let outputs: Vec<(usize, &Variable)> = vars
         .iter()
         .enumerate()
@@ -334,9 +343,15 @@ fn model_structure(w: &mut Xml, vars: &[Variable]) {
         if !outputs.is_empty() {
             element(w, "Outputs", vec![], |w| {
                 for (i, v) in &outputs {
-                    let deps: Vec<String> =
-                        v.depends_on.iter().map(|d| index(d).to_string()).collect();
-                    let attrs = vec![("index", i.to_string()), ("dependencies", deps.join(" "))];
+                    let mut attrs = vec![("index", i.to_string())];
+                    // Without the attribute an output depends on every input (FMI 2.0,
+                    // 2.2.8): the common case is written that way, which keeps the file
+                    // small (FlexiLoco's 200 outputs on its 400 inputs).
+                    let deps: BTreeSet<usize> = v.depends_on.iter().map(|d| index(d)).collect();
+                    if deps != all_inputs {
+                        let list: Vec<String> = deps.iter().map(usize::to_string).collect();
+                        attrs.push(("dependencies", list.join(" ")));
+                    }
                     empty(w, "Unknown", attrs);
                 }
             });
