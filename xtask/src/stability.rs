@@ -13,29 +13,34 @@ use flexiloco::contact::WheelRailSetup;
 /// The critical speed on straight track with and without pads, through the FlexiLoco FMU.
 ///
 /// The non-linear critical speed (paper §4, §5). Builds the FMUs (release), computes the
-/// equivalent conicity of the default contact (EN 15302 at 3 mm and 1 mm) and runs
+/// equivalent conicity function of the default contact (EN 15302, 0.5 to 6 mm) and runs
 /// python/flexiloco/stability/, both variants in parallel processes: a lateral rail pulse
-/// through rail[i,j].dy starts hunting at the first speed (raised in 25 km/h steps up to the
-/// highest scan speed if it does not persist), then the speed is lowered step by step from
-/// the previous state (2 s ramp, 3 s settling, a window of max(4 s, 150 m)); a step has a
-/// limit cycle when the leading wheelset's amplitude is at least the threshold and not
-/// decaying within the window; the critical speed is the lowest speed of the uninterrupted
-/// run of such steps. Below it new pulses every 20 km/h test whether another limit cycle can
-/// be started, and a sensitivity run repeats the descent without yaw dampers. The module
-/// docs of flexiloco.stability give every detail and EN 14363's ΣY sliding r.m.s.
+/// through rail[i,j].dy starts an oscillation at the first speed (raised in 25 km/h steps up
+/// to the highest scan speed if it does not persist), then the speed is lowered step by step
+/// from the previous state (2 s ramp, 3 s settling, a window of max(4 s, 150 m)) while the
+/// leading wheelset's oscillation persists (at least 0.1 mm, not decaying). Each step is
+/// judged by two criteria, each giving a critical speed (the lowest speed of the
+/// uninterrupted run of steps meeting it): EN 14363's ΣY sliding r.m.s. above its limit
+/// (10 kN + P0/3)/2, and a persisting amplitude of at least the threshold. Below the
+/// oscillation's end new pulses every 20 km/h test whether another limit cycle can be
+/// started, and a sensitivity run repeats the descent without yaw dampers. stability.md
+/// puts beside them the linear critical speeds of modes_summary.csv (`cargo xtask modes`)
+/// and of modes_without_yaw_dampers/modes_summary.csv when present. The module docs of
+/// flexiloco.stability give every detail.
 ///
 /// Writes target/study/stability.csv (variant, v_kmh, amplitude_mm, sumY_rms_kN),
-/// stability.md (critical speeds, conicity, method, comparison with the paper) and
+/// stability.md (critical speeds by each criterion beside the linear ones, conicity
+/// function, criteria, method, comparison with the paper) and
 /// stability.svg (limit-cycle amplitude over speed, both variants).
 #[derive(clap::Args, Debug)]
 pub struct Args {
     /// Worker processes (flexiloco.stability's default, or 0: one per core).
     #[arg(long, value_name = "N", allow_negative_numbers = true)]
     pub jobs: Option<u32>,
-    /// First speed [km/h] (flexiloco.stability's default: 300).
+    /// First speed [km/h] (flexiloco.stability's default: 350).
     #[arg(long, value_name = "KMH", value_parser = positive, allow_negative_numbers = true)]
     pub start: Option<f64>,
-    /// Highest scan speed [km/h] (flexiloco.stability's default: 350).
+    /// Highest scan speed [km/h] (flexiloco.stability's default: 400).
     #[arg(long, value_name = "KMH", value_parser = positive, allow_negative_numbers = true)]
     pub top: Option<f64>,
     /// Descent step [km/h] (flexiloco.stability's default: 10).
@@ -44,7 +49,8 @@ pub struct Args {
     /// Lowest speed [km/h] (flexiloco.stability's default: 60).
     #[arg(long, value_name = "KMH", value_parser = positive, allow_negative_numbers = true)]
     pub bottom: Option<f64>,
-    /// Smallest limit-cycle amplitude [mm] (flexiloco.stability's default: 0.1).
+    /// Amplitude criterion: smallest hunting amplitude [mm] (flexiloco.stability's
+    /// default: 4.5, where the equivalent conicity of the default contact is lowest).
     #[arg(long, value_name = "MM", value_parser = positive, allow_negative_numbers = true)]
     pub threshold: Option<f64>,
     /// A Real parameter of the FMU for both variants, e.g. yawDamper.series=1000 (repeatable).
@@ -69,23 +75,29 @@ impl Args {
     }
 }
 
-/// Amplitudes at which EN 15302's equivalent conicity is quoted [m], with the option that
-/// hands each to the study: 3 mm (the usual value) and 1 mm (the small limit cycles).
-const CONICITY: [(f64, &str); 2] = [(3e-3, "--conicity"), (1e-3, "--conicity-1mm")];
+/// Amplitudes at which the report tabulates EN 15302's equivalent conicity [mm]: 0.5 to
+/// 6 mm in 0.5 mm steps, up to the flange contact of the default pair (6.1 mm).
+const CONICITY_MM: [f64; 12] = [0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 5.5, 6.0];
 
-pub fn run(a: Args) -> Result<()> {
+/// The `--conicity MM=VALUE` options of the default contact's conicity function.
+fn conicity_options() -> Result<Vec<String>> {
     let pair = WheelRailSetup::default()
         .build()
         .map_err(|e| format!("default wheel-rail pair: {e}"))?;
-    let mut options = a.forwarded();
-    for (amplitude, option) in CONICITY {
-        let mm = amplitude * 1e3;
-        let conicity = pair_conicity(&pair, amplitude).ok_or(format!(
+    let mut options = Vec::new();
+    for mm in CONICITY_MM {
+        let conicity = pair_conicity(&pair, mm * 1e-3).ok_or(format!(
             "the default wheel-rail pair has no equivalent conicity at {mm} mm"
         ))?;
         println!("equivalent conicity (EN 15302, {mm} mm) of the default contact: {conicity:.3}");
-        options.extend([option.to_string(), format!("{conicity:.4}")]);
+        options.extend(["--conicity".to_string(), format!("{mm}={conicity:.4}")]);
     }
+    Ok(options)
+}
+
+pub fn run(a: Args) -> Result<()> {
+    let mut options = a.forwarded();
+    options.extend(conicity_options()?);
     let out = run_python("flexiloco.stability", &fmu::build(false)?, &options)?;
     let svg = draw(&out)?;
     println!("wrote {}", svg.display());

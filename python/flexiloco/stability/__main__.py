@@ -16,34 +16,38 @@ def show(variant, kind, m):
           f"f0 {m['f0_Hz']:.1f} Hz", flush=True)
 
 
+def pair(parser, option, item, number_name=False):
+    """`NAME=NUMBER` of `option` as (NAME, float), NAME a float too when `number_name`; a
+    parser error otherwise."""
+    name, _, value = item.partition("=")
+    try:
+        return (float(name) if number_name else name), float(value)
+    except ValueError:
+        parser.error(f"{option} {item!r}: expected {'NUMBER' if number_name else 'NAME'}=NUMBER")
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(prog="python -m flexiloco.stability",
                                 description=stability.__doc__.splitlines()[0])
     p.add_argument("fmu")
     p.add_argument("--out", default="target/study")
     p.add_argument("--jobs", type=int, default=None)
-    p.add_argument("--conicity", type=float, default=None,
-                   help="equivalent conicity of the contact (EN 15302, 3 mm), for the report")
-    p.add_argument("--conicity-1mm", type=float, default=None,
-                   help="the same at 1 mm amplitude, for the report")
+    p.add_argument("--conicity", action="append", default=[], metavar="MM=VALUE",
+                   help="equivalent conicity of the contact (EN 15302) at an amplitude [mm], "
+                        "for the report (repeatable)")
     p.add_argument("--start", type=float, default=stability.START_KMH, help="first speed [km/h]")
     p.add_argument("--top", type=float, default=stability.TOP_KMH, help="highest scan speed [km/h]")
     p.add_argument("--step", type=float, default=stability.STEP_KMH, help="descent step [km/h]")
     p.add_argument("--bottom", type=float, default=stability.BOTTOM_KMH, help="lowest speed [km/h]")
     p.add_argument("--threshold", type=float, default=stability.THRESHOLD_MM,
-                   help="smallest limit-cycle amplitude [mm]")
+                   help="amplitude criterion: smallest hunting amplitude [mm]")
     p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                    help="a Real parameter of the FMU for both variants (repeatable)")
     p.add_argument("--no-sensitivity", action="store_true",
                    help="skip the sensitivity run without yaw dampers")
     a = p.parse_args(argv)
-    overrides = {}
-    for item in a.set:
-        name, _, value = item.partition("=")
-        try:
-            overrides[name] = float(value)
-        except ValueError:
-            p.error(f"--set {item!r}: expected NAME=NUMBER")
+    overrides = {name: value for name, value in (pair(p, "--set", item) for item in a.set)}
+    conicity = dict(pair(p, "--conicity", c, number_name=True) for c in a.conicity)
     for name in ("start", "top", "step", "bottom", "threshold"):
         if not getattr(a, name) > 0:
             p.error(f"--{name} must be > 0, got {getattr(a, name)}")
@@ -57,9 +61,9 @@ def main(argv=None):
                    threshold=a.threshold, progress=show, overrides=overrides)
     results, without = stability.run_both(a.fmu, a.jobs, sensitivity=not a.no_sensitivity, **options)
     stability.write_csv(results, out / "stability.csv")
-    stability_report.write(results, out / "stability.md", conicity=a.conicity,
+    stability_report.write(results, out / "stability.md", conicity=conicity,
                            threshold=a.threshold, wall=time.perf_counter() - t0,
-                           without_yaw_dampers=without, small_conicity=a.conicity_1mm)
+                           without_yaw_dampers=without)
     print(f"wrote {out / 'stability.csv'} and {out / 'stability.md'}")
     return 0
 
