@@ -1,7 +1,8 @@
 """The running-stability study (`flexiloco.stability`): EN 14363's ΣY sliding r.m.s. against
-hand calculations, the critical-speed rule on synthetic curves, and one physics check through
-the FlexiLoco FMU (a lateral rail pulse dies out at 60 km/h and keeps the leading wheelset
-hunting at 300 km/h, above the measured critical speed of 210 km/h)."""
+hand calculations, both criteria of instability on hand-made signals (a decaying sine, a
+sub-threshold cycle, a ΣY r.m.s. above the limit), the critical speeds by each, the report
+with and without linear results, and one physics check through the FlexiLoco FMU (a lateral
+rail pulse dies out at 60 km/h and leaves the kink's sub-millimetre cycle at 300 km/h)."""
 
 import math
 import tempfile
@@ -49,25 +50,76 @@ def test_sumy_rms_limit_by_hand():
     assert en.sumy_rms_limit(90e3 * 9.80665 / 4) == pytest.approx(41.775e3, abs=1.0)
 
 
-def steps(amplitudes, early=None):
-    speeds = range(300, 300 - 10 * len(amplitudes), -10)
-    early = early or amplitudes
-    return [{"v_kmh": float(v), "amplitude_mm": a, "early_mm": e}
-            for v, a, e in zip(speeds, amplitudes, early)]
+LIMIT_KN = en.sumy_rms_limit(90e3 * 9.80665 / 4) / 1e3  # 41.8 kN
 
 
-def test_critical_speed_is_the_lowest_step_of_the_persisting_run():
-    # A limit cycle shrinking with speed and vanishing between 210 and 200 km/h.
-    curve = steps([0.9, 0.8, 0.7, 0.6, 0.5, 0.45, 0.4, 0.35, 0.3, 0.25, 0.0, 0.0])
-    assert st.critical_speed(curve) == 210.0
-    # A higher threshold cuts the run earlier: 0.5 mm is last reached at 260 km/h.
-    assert st.critical_speed(curve, threshold_mm=0.5) == 260.0
-    # At 250 km/h still 0.45 mm at the end of the window but decaying from 0.6 mm: no limit
-    # cycle there, and none counts below it even where one reappears.
-    curve = steps([0.9, 0.8, 0.7, 0.6, 0.5, 0.45, 0.4], early=[0.9, 0.8, 0.7, 0.6, 0.5, 0.6, 0.4])
-    assert st.critical_speed(curve) == 260.0
-    assert st.critical_speed(steps([0.05, 0.9])) is None
-    assert st.critical_speed([]) is None
+def window(y_amplitude_m, decay_per_s=0.0, sumy_amplitude_n=0.0, v=80.0, f=10.0,
+           duration=4.0):
+    """The values of a hand-made measuring window (`st.window_values`): wheelset 1 moving
+    laterally as a sine of `y_amplitude_m` at f [Hz] decaying by exp(−decay_per_s·t), ΣY a
+    steady sine of `sumy_amplitude_n` at the same frequency, at v [m/s]."""
+    y, s = sine(y_amplitude_m, f, v, duration)
+    t = s / v
+    zero = np.zeros_like(t)
+    col = {"wheelset[1].y": y * np.exp(-decay_per_s * t),
+           "wheelset[1].sumY": sine(sumy_amplitude_n, f, v, duration)[0], "s": s,
+           "wheelset[1].yaw": zero, "bogie[1].beta": zero,
+           "bogie[1].gamma": zero + 8e5, "bogie[2].gamma": zero + 8e5}
+    return st.window_values(col, v)
+
+
+def test_a_decaying_sine_does_not_persist():
+    # 2 mm at 10 Hz decaying by e^(−0.5·t), 4 s: half the peak-to-peak of the first third
+    # is the mean of the first crest (t = 0.025 s) and trough (0.075 s), that of the last
+    # third (from t = 2.67 s) the mean of its first trough (2.675 s) and crest (2.725 s):
+    # 0.26 times the first, far below the 0.9 a persisting oscillation needs.
+    m = window(2e-3, decay_per_s=0.5)
+    assert m["early_mm"] == pytest.approx(math.exp(-0.0125) + math.exp(-0.0375), rel=1e-6)
+    assert m["amplitude_mm"] == pytest.approx(math.exp(-1.3375) + math.exp(-1.3625), rel=1e-6)
+    assert not st.persists(m) and not st.hunting(m)
+    # A slow decay (e^(−0.01·t): 0.97 over the window) still counts as persisting.
+    assert st.persists(window(2e-3, decay_per_s=0.01))
+
+
+def test_a_sub_threshold_cycle_persists_but_is_not_hunting():
+    # The kink's kind of cycle: a steady 0.9 mm at 10 Hz.
+    m = window(0.9e-3)
+    assert m["amplitude_mm"] == pytest.approx(0.9, rel=1e-3)
+    assert m["f0_Hz"] == pytest.approx(10.0)
+    assert st.persists(m) and not st.hunting(m)
+    assert st.hunting(window(5e-3)) and not st.hunting(window(4.4e-3))
+    assert not st.persists(window(0.05e-3))  # below the 0.1 mm the descent follows
+
+
+def test_sumy_rms_above_the_limit_is_unstable_by_en_14363():
+    # ΣY = 62 kN · sin: r.m.s. 62/√2 = 43.8 kN above the 41.8 kN limit; 56 kN: 39.6 below.
+    above, below = window(0.5e-3, sumy_amplitude_n=62e3), window(0.5e-3, sumy_amplitude_n=56e3)
+    assert above["sumY_rms_kN"] == pytest.approx(62 / math.sqrt(2), rel=1e-3)
+    assert st.sumy_exceeded(above, LIMIT_KN) and not st.sumy_exceeded(below, LIMIT_KN)
+    # The ΣY criterion does not need a large lateral amplitude.
+    assert not st.hunting(above)
+
+
+def descent(values):
+    """Hand-made descent steps from 300 km/h down in 10 km/h steps."""
+    return [dict(m, v_kmh=300.0 - 10 * k) for k, m in enumerate(values)]
+
+
+def test_critical_speed_by_each_criterion_is_the_end_of_the_run_from_the_top():
+    # Hunting at 6 and 5 mm, then the kink's 0.9 mm cycle, then a decay; ΣY above the
+    # limit only at the top.
+    steps = descent([window(6e-3, sumy_amplitude_n=70e3), window(5e-3), window(0.9e-3),
+                     window(0.9e-3), window(2e-3, decay_per_s=0.5), window(0.0)])
+    got = st.speeds(steps, st.THRESHOLD_MM, LIMIT_KN)
+    assert got == {"persisting_kmh": 270.0, "critical_amplitude_kmh": 290.0,
+                   "critical_sumY_kmh": 300.0}
+    # A criterion met again lower down does not count once the run was broken.
+    steps = descent([window(5e-3), window(0.9e-3), window(5e-3)])
+    assert st.critical_speed(steps, st.hunting) == 300.0
+    # Not met at the top: no critical speed by that criterion.
+    assert st.speeds(descent([window(0.9e-3)]), st.THRESHOLD_MM, LIMIT_KN) == {
+        "persisting_kmh": 300.0, "critical_amplitude_kmh": None, "critical_sumY_kmh": None}
+    assert st.critical_speed([], st.persists) is None
 
 
 @pytest.fixture(scope="module")
@@ -78,37 +130,93 @@ def loco():
     s.close()
 
 
-@pytest.mark.parametrize("v_kmh, hunting", [(60.0, False), (300.0, True)])
-def test_a_rail_pulse_dies_out_slowly_and_keeps_hunting_fast(loco, v_kmh, hunting):
+@pytest.mark.parametrize("v_kmh, persisting", [(60.0, False), (300.0, True)])
+def test_a_rail_pulse_dies_out_slowly_and_leaves_the_kinks_cycle_fast(loco, v_kmh, persisting):
     run = st.Run(loco, "pads", v_kmh / 3.6)
     run.lay_pulse()
     run.run(st.ESTABLISH_S)
     m = run.measure()
-    if hunting:
-        # Measured by the study: 0.90 mm at 10.2 Hz, the wheelset's kinematic frequency
-        # v/λ with λ ≈ 2π·√(r0·e/λ_eq) = 7.2 m at λ_eq = 0.36 (1 mm): 11.6 Hz.
-        assert st.limit_cycle(m, threshold_mm=0.5), m
+    if persisting:
+        # Measured by the study: 0.90 mm at 10.2 Hz, the frequency of the bogies' lateral
+        # mode the modal analysis finds at 1 mm amplitude (10.1 Hz); below the hunting
+        # threshold, and ΣY far below EN 14363's limit.
+        assert st.persists(m, floor_mm=0.5) and not st.hunting(m), m
         assert 8.0 < m["f0_Hz"] < 12.0
+        assert not st.sumy_exceeded(m, LIMIT_KN)
     else:
         assert m["amplitude_mm"] < 0.01, m
     # The pulse moved the wheelset: it was there and has passed.
     assert run.pulse is None
 
 
-def test_report_names_a_failed_variant_and_compares_nothing(tmp_path):
+def result(variant, steps, error=None):
+    """A hand-made result of `st.descend` with the given descent steps."""
+    r = {"variant": variant, "label": variant, "scan": steps[:1], "steps": steps,
+         "reexcited": [], "error": error, "overrides": {}, "axle_load": 90e3 * 9.80665 / 4,
+         "sumY_limit_kN": LIMIT_KN, "sim_s": 1.0, "wall_s": 1.0, "distance_m": 50.0,
+         "yaw_damper": {"damping": 4e5, "series": 1e7, "lateralOffset": 1.35,
+                        "blowOffForce": 2e4}}
+    r.update(st.speeds(steps, st.THRESHOLD_MM, LIMIT_KN))
+    return r
+
+
+CONICITY = {0.5: 0.59, 1.0: 0.36, 2.0: 0.22, 3.0: 0.18, 4.0: 0.16, 4.5: 0.156, 5.0: 0.19}
+
+
+def test_conicity_helpers_and_the_amplitude_of_a_speed():
+    from flexiloco import stability_report as rep
+
+    assert rep.conicity_minimum(CONICITY) == 4.5
+    assert rep.conicity_minimum({}) is None
+    assert rep.conicity_at(CONICITY, 1.5) == pytest.approx(0.29)
+    assert rep.conicity_at(CONICITY, 0.2) is None
+    # 1.2 mm at 300 km/h, 0.8 mm at 290: 1 mm at 295 km/h; a decaying step ends the run.
+    steps = descent([window(1.2e-3), window(0.8e-3), window(2e-3, decay_per_s=0.5)])
+    assert rep.speed_at_amplitude(steps, 1.0) == pytest.approx(295.0, abs=0.1)
+    assert rep.speed_at_amplitude(steps, 1.5) is None
+
+
+def test_report_names_a_failed_variant_and_the_absent_linear_results(tmp_path):
     from flexiloco import stability_report
 
-    ok = {"variant": "nopads", "label": "nopads", "scan": [], "reexcited": [], "error": None,
-          "overrides": {}, "axle_load": 220e3, "sim_s": 1.0, "wall_s": 1.0, "distance_m": 50.0,
-          "yaw_damper": {"damping": 4e5, "series": 1e7, "lateralOffset": 1.35,
-                         "blowOffForce": 2e4},
-          "steps": [dict(s, sumY_rms_kN=1.0, f0_Hz=10.0, gamma_kNm=[800.0, 800.0],
-                         yaw_mrad=0.4, beta_mrad=0.2) for s in steps([0.9, 0.0, 0.0])]}
-    failed = dict(ok, variant="pads", label="pads", steps=[], critical_kmh=None,
-                  error="at 300 km/h, t = 0.46 s: wheel lift-off")
-    ok["critical_kmh"] = st.critical_speed(ok["steps"])
-    stability_report.write({"pads": failed, "nopads": ok}, tmp_path / "s.md", conicity=0.178)
+    ok = result("nopads", descent([window(0.9e-3), window(0.0), window(0.0)]))
+    failed = result("pads", [], error="at 300 km/h, t = 0.46 s: wheel lift-off")
+    without = {v: result(v, descent([window(1.9e-3, f=3.8), window(0.0), window(0.0)]))
+               for v in st.VARIANTS}
+    stability_report.write({"pads": failed, "nopads": ok}, tmp_path / "s.md",
+                           conicity=CONICITY, without_yaw_dampers=without)
     text = (tmp_path / "s.md").read_text()
-    assert "| pads | none found |" in text and "wheel lift-off" in text
-    assert "| nopads | 300 km/h |" in text
-    assert "cannot be compared" in text and "**0.178**" in text
+    assert "| pads | none found (no persisting oscillation) |" in text
+    assert "wheel lift-off" in text
+    unmet = "not met (280–300 km/h run)"
+    assert f"| nopads | {unmet} | {unmet} | absent |" in text
+    assert "Not found, so not compared: `./modes_summary.csv`" in text
+    assert "(`modes_without_yaw_dampers/modes_summary.csv`, written by" in text
+    assert "no critical speed to compare" in text and "**0.180**" in text
+    assert "the table's minimum is at 4.5 mm" in text and "**41.8 kN**" in text
+
+
+def test_report_puts_the_linear_critical_speed_beside_the_non_linear_one(tmp_path):
+    from flexiloco import stability_report
+
+    (tmp_path / "modes_summary.csv").write_text(
+        "variant,critical_kmh,freq_hz,label\npads,,,\nnopads,,,\n")
+    (tmp_path / "modes.md").write_text(
+        "Wheelsets' lateral motion linearised harmonically at 3.0 mm (default); "
+        "Speeds 20…350 km/h; 52 modes\n")
+    (tmp_path / "modes_1mm").mkdir()
+    (tmp_path / "modes_1mm" / "modes_summary.csv").write_text(
+        "variant,critical_kmh,freq_hz,label\npads,338.0,10.110,bogie lateral\n"
+        "nopads,339.0,10.140,bogie lateral\n")
+    (tmp_path / "modes_1mm" / "modes.md").write_text("linearised harmonically at 1.0 mm\n")
+    # Hunting at 5 mm with ΣY above the limit at 300 km/h, then 1.2 and 0.8 mm.
+    steps = descent([window(5e-3, sumy_amplitude_n=70e3), window(1.2e-3), window(0.8e-3),
+                     window(0.0), window(0.0)])
+    results = {v: result(v, steps) for v in st.VARIANTS}
+    stability_report.write(results, tmp_path / "s.md", conicity=CONICITY)
+    text = (tmp_path / "s.md").read_text()
+    assert ("| pads | 300 km/h | 300 km/h | none up to 350 km/h | 280 km/h |") in text
+    assert "| `cargo xtask modes` | 3 | 0.180 | none up to 350 km/h |" in text
+    assert "338 km/h (10.11 Hz, `bogie lateral`)" in text
+    assert "has 1 mm at 285 km/h" in text
+    assert "Not found" not in text.split("## Comparison")[0]
