@@ -303,6 +303,14 @@ def reexcite(run, result, v, bottom, progress=None):
         v -= REEXCITE_KMH
 
 
+def show(variant, kind, m):
+    """Prints one measured step (the workers' progress; here, not in the command line's
+    __main__, so that the processes find it by name)."""
+    print(f"{variant:>6} {kind} {m['v_kmh']:5.0f} km/h: amplitude {m['amplitude_mm']:.2f} mm "
+          f"(first third {m['early_mm']:.2f}), ΣY rms {m['sumY_rms_kN']:.1f} kN, "
+          f"f0 {m['f0_Hz']:.1f} Hz", flush=True)
+
+
 def _variant_task(slave, task):
     variant, options = task
     return descend(slave, variant, **options)

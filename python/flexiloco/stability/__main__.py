@@ -9,13 +9,6 @@ import time
 from flexiloco import stability, stability_report
 
 
-def show(variant, kind, m):
-    """Prints one measured step (the workers' progress)."""
-    print(f"{variant:>6} {kind} {m['v_kmh']:5.0f} km/h: amplitude {m['amplitude_mm']:.2f} mm "
-          f"(first third {m['early_mm']:.2f}), ΣY rms {m['sumY_rms_kN']:.1f} kN, "
-          f"f0 {m['f0_Hz']:.1f} Hz", flush=True)
-
-
 def pair(parser, option, item, number_name=False):
     """`NAME=NUMBER` of `option` as (NAME, float), NAME a float too when `number_name`; a
     parser error otherwise."""
@@ -58,7 +51,7 @@ def main(argv=None):
     t0 = time.perf_counter()
 
     options = dict(start=a.start, top=a.top, step=a.step, bottom=a.bottom,
-                   threshold=a.threshold, progress=show, overrides=overrides)
+                   threshold=a.threshold, progress=stability.show, overrides=overrides)
     results, without = stability.run_both(a.fmu, a.jobs, sensitivity=not a.no_sensitivity, **options)
     stability.write_csv(results, out / "stability.csv")
     stability_report.write(results, out / "stability.md", conicity=conicity,
