@@ -229,10 +229,7 @@ criterion: pads {_by(results['pads'], 'critical_amplitude_kmh')}, nopads
 {_by(results['nopads'], 'critical_amplitude_kmh')}. The descent's oscillation at its top
 speed: {cycle}.
 
-{table}
-
-{missing}
-
+{chr(10).join(part + chr(10) for part in (table, missing) if part)}
 The modal analysis linearises the wheelsets' lateral contact forces harmonically at one
 amplitude, so it sees the equivalent conicity of that amplitude; the lower the amplitude, the
 higher the conicity of this profile pair and the lower the speed at which a mode turns
