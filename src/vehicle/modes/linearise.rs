@@ -285,13 +285,10 @@ mod tests {
         }
     }
 
-    /// Positions `x, z`, velocities `u, w`: `ẍ = −x − z³`, `z̈ = −K·(z − x) − C·ż` with a stiff
-    /// `K`, so that `z` settles at `x`.
-    struct Follower;
+    /// Two positions and their velocities, `ẍ, z̈` = the function of the state.
+    struct TwoMasses(fn(&[f64]) -> [f64; 2]);
 
-    const K: f64 = 1e6;
-
-    impl OdeSystem for Follower {
+    impl OdeSystem for TwoMasses {
         type Failure = String;
         fn dim(&self) -> usize {
             4
@@ -302,10 +299,17 @@ mod tests {
         fn rhs(&mut self, _: f64, y: &[f64], dy: &mut [f64]) -> Result<(), RhsError<String>> {
             dy[0] = y[2];
             dy[1] = y[3];
-            dy[2] = -y[0] - y[1].powi(3);
-            dy[3] = -K * (y[1] - y[0]) - 2e3 * y[3];
+            [dy[2], dy[3]] = (self.0)(y);
             Ok(())
         }
+    }
+
+    const K: f64 = 1e6;
+
+    /// Positions `x, z`, velocities `u, w`: `ẍ = −x − z³`, `z̈ = −K·(z − x) − C·ż` with a stiff
+    /// `K`, so that `z` settles at `x`.
+    fn follower() -> TwoMasses {
+        TwoMasses(|y| [-y[0] - y[1].powi(3), -K * (y[1] - y[0]) - 2e3 * y[3]])
     }
 
     fn harmonic(state: usize, amplitude: f64) -> Harmonic {
@@ -357,7 +361,7 @@ mod tests {
             ..harmonic(0, a)
         }];
         let steps = [1e-6; 4];
-        let j = jacobian(&mut Follower, 0.0, &[0.0; 4], &steps, &h).unwrap();
+        let j = jacobian(&mut follower(), 0.0, &[0.0; 4], &steps, &h).unwrap();
         let condensed = -1.0 - 0.75 * a * a;
         assert!((j[(2, 1)] + 1.5 * a * a).abs() < 1e-5, "{j}");
         assert!((j[(2, 0)] + j[(2, 1)] - condensed).abs() < 1e-5, "{j}");
@@ -373,32 +377,23 @@ mod tests {
     #[test]
     fn a_linear_system_keeps_its_tangent_whatever_follows() {
         // With linear forces the cycle's columns are the tangent, the follower or not.
-        struct Linear;
-        impl OdeSystem for Linear {
-            type Failure = String;
-            fn dim(&self) -> usize {
-                4
-            }
-            fn second_order_positions(&self) -> usize {
-                2
-            }
-            fn rhs(&mut self, _: f64, y: &[f64], dy: &mut [f64]) -> Result<(), RhsError<String>> {
-                dy[0] = y[2];
-                dy[1] = y[3];
-                dy[2] = -3.0 * y[0] + 2.0 * y[1] - 0.5 * y[3];
-                dy[3] = 40.0 * y[0] - 100.0 * y[1] - y[2];
-                Ok(())
-            }
-        }
+        let linear = || {
+            TwoMasses(|y| {
+                [
+                    -3.0 * y[0] + 2.0 * y[1] - 0.5 * y[3],
+                    40.0 * y[0] - 100.0 * y[1] - y[2],
+                ]
+            })
+        };
         let y = [0.0; 4];
         let steps = [1e-6; 4];
-        let plain = jacobian(&mut Linear, 0.0, &y, &steps, &[]).unwrap();
+        let plain = jacobian(&mut linear(), 0.0, &y, &steps, &[]).unwrap();
         let h = [Harmonic {
             followers: vec![1],
             averaged: vec![2, 3],
             ..harmonic(0, 0.1)
         }];
-        let j = jacobian(&mut Linear, 0.0, &y, &steps, &h).unwrap();
+        let j = jacobian(&mut linear(), 0.0, &y, &steps, &h).unwrap();
         assert!((&j - &plain).amax() < 1e-7, "{j} vs {plain}");
     }
 }
