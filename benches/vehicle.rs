@@ -10,8 +10,8 @@
 //!   iteration matrix `I − h·γ·J` (the vehicle's finite-difference Jacobian in the arc) and
 //!   one solve with it; `vehicle/W factor (reduced)` and `W solve (reduced)` — the same
 //!   through the Schur complement on the 62 velocity and internal states, as the integrator
-//!   does it. The Rosenbrock second's cost split: stage evaluations × `rhs`, Jacobians × 120 ×
-//!   `rhs`, factorisations × `W factor`, 4 × steps × `W solve`.
+//!   does it. The Rosenbrock second's cost split: stage evaluations × `rhs`, Jacobians × 66 ×
+//!   `rhs` (the coloured Jacobian), factorisations × `W factor`, 4 × steps × `W solve`.
 //! * `vehicle/rhs` — one evaluation of the equations of motion in the arc.
 //! * `instantiation/Locomotive::new` — building the locomotive (what the FMU's
 //!   instantiation and initialisation cost), beside its parts: the wheel–rail pair
