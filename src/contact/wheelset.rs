@@ -74,10 +74,9 @@ pub struct WheelsetForces {
 /// Position and normal (track axes) of a contact point of a wheelset yawed by ψ (`sp`, `cp` =
 /// sin ψ, cos ψ) on side `m`: the point found in the axle's vertical plane is turned with the
 /// axle, and moved around the wheel circle by the lead angle `θ = m·ψ·tan δ` — where a yawed
-/// wheel of contact angle δ comes closest to its rail (see the module docs). The point's
-/// normal in the axle plane is `(0, −m·sin δ, cos δ)`, so `m·tan δ = −n_y/n_z`.
+/// wheel of contact angle δ comes closest to its rail (see the module docs).
 fn placed(p: &ContactPoint, m: f64, sp: f64, cp: f64) -> (Vector3<f64>, Vector3<f64>) {
-    let theta = -sp * p.normal.y / p.normal.z;
+    let theta = m * sp * p.contact_angle.tan();
     let (st, ct) = rotation::sin_cos(theta);
     let rho = p.rolling_radius;
     let (y, z) = (p.position.y, p.position.z);
