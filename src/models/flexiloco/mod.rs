@@ -301,6 +301,21 @@ impl Loco {
         result
     }
 
+    /// Writes the outputs of `group` and those before it, unless they are written already
+    /// (all, [`OutputGroup::Resistances`], is every output).
+    fn write_group(&mut self, values: &mut Values, group: OutputGroup) -> Result<(), String> {
+        if self.written.is_some_and(|w| w >= group) {
+            return Ok(());
+        }
+        let o = self
+            .loco
+            .refresh_outputs(group)
+            .map_err(|e| e.to_string())?;
+        write_outputs(o, self.omega_at, values);
+        self.written = Some(group);
+        Ok(())
+    }
+
     /// The output group `vr` of `base` belongs to (`None`: not an output).
     fn group(&self, base: Base, vr: u32) -> Option<OutputGroup> {
         let in_block = |first: u32, len: u32| (first..first + len).contains(&vr);
@@ -373,7 +388,7 @@ impl Model for Loco {
         self.advance(values, &[], t).map_err(|e| match e {
             StepError::Error(e) | StepError::Discard { reason: e, .. } => e,
         })?;
-        self.read_outputs(values, Base::Real, &[vr::BOGIE_OUT + 1])
+        self.write_group(values, OutputGroup::Resistances)
     }
 
     fn lazy_outputs(&self) -> bool {
@@ -384,16 +399,7 @@ impl Model for Loco {
         let Some(group) = vrs.iter().filter_map(|&vr| self.group(base, vr)).max() else {
             return Ok(());
         };
-        if self.written.is_some_and(|w| w >= group) {
-            return Ok(());
-        }
-        let o = self
-            .loco
-            .refresh_outputs(group)
-            .map_err(|e| e.to_string())?;
-        write_outputs(o, self.omega_at, values);
-        self.written = Some(group);
-        Ok(())
+        self.write_group(values, group)
     }
 
     fn step(
