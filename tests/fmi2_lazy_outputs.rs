@@ -119,3 +119,30 @@ fn fmu_states_and_terminate_hold_every_output() {
     assert_eq!(lazy.get_real(&outputs, &mut got), Status::Ok);
     assert_eq!(got, want);
 }
+
+#[test]
+fn a_step_with_moving_rails_keeps_the_outputs_it_wrote() {
+    // With `rails.ramp` the rails move over the step and their rates enter the forces: the
+    // step writes its outputs itself, and an FMU state taken afterwards leaves them as read.
+    let vars = (TYPE.variables)();
+    let outputs = TYPE.reals(Causality::Output);
+    let mut inst = Instance::new(MODELS, TYPE.guid(), None, None, false)
+        .map_err(|(_, e)| e)
+        .unwrap();
+    assert_eq!(
+        inst.set_boolean(&[vr(&vars, "rails.ramp")], &[true]),
+        Status::Ok
+    );
+    assert_eq!(inst.enter_initialization_mode(), Status::Ok);
+    assert_eq!(inst.exit_initialization_mode(), Status::Ok);
+    let rail = vr(&vars, "rail[1,1].dz");
+    let (mut before, mut after) = (vec![0.0; outputs.len()], vec![0.0; outputs.len()]);
+    for k in 0..20 {
+        assert_eq!(inst.set_real(&[rail], &[1e-4 * f64::from(k)]), Status::Ok);
+        assert_eq!(inst.do_step(f64::from(k) * STEP, STEP), Status::Ok);
+    }
+    assert_eq!(inst.get_real(&outputs, &mut before), Status::Ok);
+    inst.get_fmu_state(None).unwrap();
+    assert_eq!(inst.get_real(&outputs, &mut after), Status::Ok);
+    assert_eq!(before, after);
+}

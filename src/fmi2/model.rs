@@ -171,9 +171,9 @@ pub trait Model {
         -> Result<(), StepError>;
     /// Internal state beyond the variables (for FMU states); empty for a memoryless model.
     fn state(&self) -> &[f64];
-    /// Whether a successful [`Model::step`] leaves its outputs to [`Model::read_outputs`],
+    /// Whether the last successful [`Model::step`] left its outputs to [`Model::read_outputs`],
     /// which the glue then calls before each read until the next step or change (false: the
-    /// step writes them all).
+    /// step wrote them all). Asked right after each step.
     fn lazy_outputs(&self) -> bool {
         false
     }

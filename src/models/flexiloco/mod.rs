@@ -392,7 +392,8 @@ impl Model for Loco {
     }
 
     fn lazy_outputs(&self) -> bool {
-        true
+        // A step with moving rails writes every output itself (their rates enter the forces).
+        self.written.is_none()
     }
 
     fn read_outputs(&mut self, values: &mut Values, base: Base, vrs: &[u32]) -> Result<(), String> {
