@@ -278,6 +278,15 @@ impl Instance {
         }
     }
 
+    /// Writes the outputs a lazy step left (for what holds or shows all of them: FMU states,
+    /// fmi2Terminate).
+    pub(super) fn write_stale_outputs(&mut self) -> Result<(), String> {
+        match self.stale && self.phase == Phase::StepComplete {
+            true => self.refresh(),
+            false => Ok(()),
+        }
+    }
+
     /// No model output among the Real value references `vrs` may be NaN or infinite.
     fn check_outputs(&self, vrs: impl IntoIterator<Item = usize>) -> Result<(), String> {
         for vr in vrs {
@@ -355,11 +364,9 @@ impl Instance {
     }
 
     pub fn terminate(&mut self) -> Status {
-        // Outputs stay readable after fmi2Terminate: those a lazy step left are written now.
-        if self.stale && self.phase == Phase::StepComplete {
-            if let Err(e) = self.refresh() {
-                return self.fail("fmi2Terminate", e);
-            }
+        // Outputs stay readable after fmi2Terminate.
+        if let Err(e) = self.write_stale_outputs() {
+            return self.fail("fmi2Terminate", e);
         }
         self.transition("fmi2Terminate", allowed::TERMINATE, Phase::Terminated)
     }

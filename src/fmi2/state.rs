@@ -41,11 +41,9 @@ impl Instance {
     pub fn get_fmu_state(&mut self, reuse: Option<Handle>) -> Result<Handle, Status> {
         const F: &str = "fmi2GetFMUstate";
         self.guard(F, allowed::ANY)?;
-        // The state holds every output: those a lazy step left are written first.
-        if self.stale && self.phase == Phase::StepComplete {
-            if let Err(e) = self.refresh() {
-                return Err(self.fail(F, e));
-            }
+        // The state holds every output.
+        if let Err(e) = self.write_stale_outputs() {
+            return Err(self.fail(F, e));
         }
         let snap = self.snapshot();
         match reuse {

@@ -38,15 +38,12 @@ fn groups() -> Vec<(Vec<usize>, Vec<usize>, Vec<usize>)> {
 pub fn jacobian_rows() -> Vec<Vec<usize>> {
     let g = groups();
     let mut rows = vec![Vec::new(); STATES];
-    for (dofs, internal, near) in &g {
-        let mut reach: Vec<usize> = Vec::new();
-        for h in std::iter::once(dofs).chain(near.iter().map(|&k| &g[k].0)) {
-            reach.extend(h.iter().map(|d| DOF + d));
-        }
-        reach.extend(internal);
-        for &k in near {
-            reach.extend(&g[k].1);
-        }
+    for (k, (dofs, internal, near)) in g.iter().enumerate() {
+        // Accelerations and strokes of the group and its neighbours.
+        let reach: Vec<usize> = std::iter::once(k)
+            .chain(near.iter().copied())
+            .flat_map(|h| g[h].0.iter().map(|d| DOF + d).chain(g[h].1.iter().copied()))
+            .collect();
         for &d in dofs {
             rows[d] = reach.clone();
             rows[DOF + d] = reach.iter().copied().chain([d]).collect();

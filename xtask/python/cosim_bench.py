@@ -18,8 +18,8 @@ timed apart from the rest:
 * TrackIrregularity and TractionDrive alone at 10 ms with the archive's values: what the
   coupled system spends outside FlexiLoco, and so what 50x real time leaves for FlexiLoco;
 * FlexiLoco alone on its own default experiment (the curve entry, 20 s) at 10 ms in
-  libcosim beside the same in fmpy's simulate_fmu (reading five outputs), and each of the
-  two importers' floor: LinearOscillator stepped the same way.
+  libcosim beside the same in fmpy's simulate_fmu (reading realtime.py's five outputs), and
+  each of the two importers' floor: LinearOscillator stepped the same way.
 """
 
 import json
@@ -39,6 +39,7 @@ from libcosimpy.CosimSlave import CosimLocalSlave
 
 from fmpy import extract, simulate_fmu
 
+import realtime  # noqa: E402  (the script beside this one: the outputs fmpy records)
 from flexiloco import cosim, ssp
 
 STOP = 20.0
@@ -137,8 +138,7 @@ def own_default_experiment(loco, oscillator, step=1e-2):
         _, walls[("libcosim", name)] = timed(alone(fmu, "x", step, {}), step)
         work = extract(fmu, tempfile.mkdtemp())
         try:
-            output = ["wheel[1,2].Y", "wheel[1,2].Q", "wheelset[1].y", "bogie[1].gamma", "s"]
-            output = output if name == "FlexiLoco" else ["x"]
+            output = realtime.OUTPUTS if name == "FlexiLoco" else ["x"]
             t0 = time.perf_counter()
             simulate_fmu(work, stop_time=STOP, step_size=step, output_interval=step,
                          output=output, validate=False)

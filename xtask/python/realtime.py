@@ -21,6 +21,8 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 from fmpy import extract, simulate_fmu  # noqa: E402
 
 STOP = 20.0
+# What a user typically records: guiding and wheel force, a position, γ, the distance.
+OUTPUTS = ["wheel[1,2].Y", "wheel[1,2].Q", "wheelset[1].y", "bogie[1].gamma", "s"]
 
 
 def wall(unzipped, step, output):
@@ -35,10 +37,9 @@ def main(loco, oscillator):
           "LinearOscillator (a trivial FMU) stepped the same way in the same run")
     dirs = [extract(f, tempfile.mkdtemp()) for f in (loco, oscillator)]
     try:
-        outputs = ["wheel[1,2].Y", "wheel[1,2].Q", "wheelset[1].y", "bogie[1].gamma", "s"]
         for step in (1e-2, 1e-3):
             floor, n = wall(dirs[1], step, ["x"])
-            w, _ = wall(dirs[0], step, outputs)
+            w, _ = wall(dirs[0], step, OUTPUTS)
             print(f"  {step * 1e3:.0f} ms ({n} communication points): FlexiLoco {w:.3f} s wall, "
                   f"{STOP / w:.1f}x real time; floor {floor:.3f} s, {STOP / floor:.0f}x "
                   f"({floor / n * 1e6:.1f} µs per step); FlexiLoco / floor = {w / floor:.2f}")
