@@ -153,13 +153,15 @@ def law_comparison(results, compared, fmu):
     return out
 
 
-def markdown(results, cant, wall, fmu, compared=None, stiffness=None):
+def markdown(results, cant, wall, fmu, compared=None, stiffness=None, overrides=None):
     out = ["# 300 m curve: quasi-static guiding forces with and without tilting pads", ""]
     out += [
         f"R = 300 m right-hand curve, cant D = {cant * 1e3:.0f} mm (the paper gives no cant; "
         "this is an assumption, `--cant` changes it), cant deficiency I = 0 … 165 mm with the "
         "speed from I = 2s0·v²/(g·R) − D (2s0 = 1.5 m), μ = 0.40, S1002 / 60E1 1:40, track "
-        "gauge 1435 mm, wheelset gauge 1425 mm; default vehicle of the FlexiLoco FMU.",
+        "gauge 1435 mm, wheelset gauge 1425 mm; default vehicle of the FlexiLoco FMU"
+        + ("" if not overrides else ", with " + ", ".join(
+            f"`{k} = {v:g}`" for k, v in overrides.items()) + " in every case") + ".",
         "",
         f"Track for each case: {study.STRAIGHT:.0f} m straight, {study.TRANSITION:.0f} m clothoid "
         f"with linear cant ramp ({cant / study.TRANSITION * 1e3:.1f} mm/m), then the arc; the "
@@ -234,7 +236,7 @@ def markdown(results, cant, wall, fmu, compared=None, stiffness=None):
     return "\n".join(out) + "\n"
 
 
-def write(results, out, cant, wall, fmu, compared=None, stiffness=None):
+def write(results, out, cant, wall, fmu, compared=None, stiffness=None, overrides=None):
     print()
     print(table(results))
     print()
@@ -246,5 +248,6 @@ def write(results, out, cant, wall, fmu, compared=None, stiffness=None):
         for text, paper, tol, ours, inside in observations(second):
             print(f"  with {other}: {text}: paper {paper}, ours {fmt(ours, 2)} "
                   f"{'ok' if inside else 'OUTSIDE'}")
-    (out / "report.md").write_text(markdown(results, cant, wall, fmu, compared, stiffness))
+    text = markdown(results, cant, wall, fmu, compared, stiffness, overrides)
+    (out / "report.md").write_text(text)
     print(f"\nwrote {out / 'curve300.csv'}, {out / 'report.md'} (wall {wall:.1f} s)")

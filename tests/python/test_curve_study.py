@@ -5,7 +5,8 @@ FlexiLoco FMU with the default parameters, on the study's own code path
 import pytest
 
 from conftest import fmu_path
-from flexiloco import study
+from flexiloco import report, study
+from flexiloco.study import __main__ as study_main
 
 DEFICIENCIES = study.DEFICIENCIES_MM
 
@@ -76,3 +77,16 @@ def test_outer_leading_wheels_carry_the_guiding_force(cases):
     for c in cases.values():
         assert c["Y12"] > 20 and c["Y32"] > 20
         assert c["Q12"] > c["Q11"] and c["Q32"] > c["Q31"]
+
+
+def test_the_report_names_the_parameters_set_for_every_case(cases):
+    results, fmu = list(cases.values()), fmu_path("FlexiLoco")
+    text = report.markdown(results, study.CANT, 1.0, fmu, overrides={"solver.relTolerance": 1e-6})
+    assert "with `solver.relTolerance = 1e-06` in every case." in text
+    assert "in every case" not in report.markdown(results, study.CANT, 1.0, fmu)
+
+
+def test_a_set_that_is_no_assignment_is_a_usage_error():
+    with pytest.raises(SystemExit) as e:
+        study_main.main(["FlexiLoco.fmu", "--set", "solver.relTolerance"])
+    assert e.value.code == 2
