@@ -22,7 +22,6 @@ LINEAR_WITHOUT_YAW_DAMPERS = (
     "modes_without_yaw_dampers",
     "cargo xtask modes --set yawDamper.series=1e3 --speeds 60:300:10 "
     "--out target/study/modes_without_yaw_dampers")
-R0_M, E_M, A_M = 0.625, 0.75, 1.25  # wheel radius, half contact distance, half wheelbase
 
 
 def _fmt(x, digits=0, unit=" km/h"):
@@ -88,9 +87,11 @@ def speed_at_amplitude(steps, mm):
     return None
 
 
-def _klingel_m(conicity):
-    """Klingel's wavelength [m] of a free wheelset at the equivalent conicity."""
-    return 2 * math.pi * math.sqrt(R0_M * E_M / conicity)
+def _klingel_m(conicity, contact):
+    """Klingel's wavelength [m] of a free wheelset at the equivalent conicity, `contact` the
+    centred contact's {"half_distance_m": b0, "rolling_radius_m": r0}."""
+    return 2 * math.pi * math.sqrt(contact["rolling_radius_m"] * contact["half_distance_m"]
+                                   / conicity)
 
 
 def _lambda(conicity, mm):
@@ -390,7 +391,7 @@ so the dampers carry no force), from {st.SENSITIVITY_START_KMH:.0f} km/h (up to
 """
 
 
-def _comparison(results, without=None, conicity=None):
+def _comparison(results, without=None, conicity=None, contact=None):
     p, n = results["pads"], results["nopads"]
     head = ("The paper (§4, §5): with the tilting pads the critical speed is (significantly) "
             "lower than without, because the pads lower the resistance against bogie rotation "
@@ -413,10 +414,12 @@ def _comparison(results, without=None, conicity=None):
     f0 = last["f0_Hz"]
     lam = last["v_kmh"] / 3.6 / f0 if f0 > 0 else math.nan
     small = conicity_at(conicity or {}, last["amplitude_mm"])
-    klingel = ("" if small is None else
+    klingel = ("" if small is None or contact is None else
                f"; Klingel's wavelength of a free wheelset at the conicity of that amplitude "
-               f"(λe = {small:.3f}) is {_klingel_m(small):.1f} m, a rigid bogie's "
-               f"√(1 + (a/e)²) = {math.hypot(1, A_M / E_M):.1f} times longer")
+               f"(λe = {small:.3f}) is {_klingel_m(small, contact):.1f} m, a rigid bogie's "
+               f"√(1 + (a/e)²) = "
+               f"{math.hypot(1, p['half_wheelbase_m'] / contact['half_distance_m']):.1f} "
+               f"times longer")
     restraint = _damper_restraint_kNm(yd, f0)
     why = (
         f"\n\nWhy the pads hardly matter, measured: γ on straight track (eq. 12, "
@@ -475,10 +478,12 @@ def _summary_rows(results, linear):
 
 
 def write(results, path, conicity=None, threshold=st.THRESHOLD_MM, wall=None,
-          without_yaw_dampers=None):
+          without_yaw_dampers=None, contact=None):
     """Writes the report for `results` ({variant: result of `stability.descend`}) and the
     run `without_yaw_dampers` (same form, or empty) to `path`; `conicity`: the EN 15302
-    equivalent conicity function of the contact ({amplitude [mm]: conicity}). The linear
+    equivalent conicity function of the contact ({amplitude [mm]: conicity}); `contact`:
+    the centred contact's {"half_distance_m", "rolling_radius_m"} for Klingel's wavelength
+    (the comparison leaves it out when None). The linear
     results of LINEAR and LINEAR_WITHOUT_YAW_DAMPERS are read from the folder of `path`
     where present."""
     conicity = conicity or {}
@@ -509,7 +514,7 @@ gauges 1435 / 1425 mm; equivalent conicity (EN 15302, rigid contact of the defau
 {_linear_section(results, linear, conicity)}
 ## Comparison with the paper
 
-{_comparison(results, without_yaw_dampers, conicity)}
+{_comparison(results, without_yaw_dampers, conicity, contact)}
 {_sensitivity(without_yaw_dampers, without_linear, results["pads"]["yaw_damper"])}
 ## Method
 

@@ -155,7 +155,7 @@ def result(variant, steps, error=None):
          "reexcited": [], "error": error, "overrides": {}, "axle_load": 90e3 * 9.80665 / 4,
          "sumY_limit_kN": LIMIT_KN, "sim_s": 1.0, "wall_s": 1.0, "distance_m": 50.0,
          "yaw_damper": {"damping": 4e5, "series": 1e7, "lateralOffset": 1.35,
-                        "blowOffForce": 2e4}}
+                        "blowOffForce": 2e4}, "half_wheelbase_m": 1.25}
     r.update(st.speeds(steps, st.THRESHOLD_MM, LIMIT_KN))
     return r
 
@@ -213,8 +213,12 @@ def test_report_puts_the_linear_critical_speed_beside_the_non_linear_one(tmp_pat
     steps = descent([window(5e-3, sumy_amplitude_n=70e3), window(1.2e-3), window(0.8e-3),
                      window(0.0), window(0.0)])
     results = {v: result(v, steps) for v in st.VARIANTS}
-    stability_report.write(results, tmp_path / "s.md", conicity=CONICITY)
+    stability_report.write(results, tmp_path / "s.md", conicity=CONICITY,
+                           contact={"half_distance_m": 0.75, "rolling_radius_m": 0.625})
     text = (tmp_path / "s.md").read_text()
+    # Klingel by hand at the last cycle's 0.8 mm (λe 0.452 between the table's 0.5 and 1 mm):
+    # 2π·√(0.625·0.75/0.452) = 6.40 m; a rigid bogie's √(1 + (1.25/0.75)²) = 1.94 times.
+    assert "(λe = 0.452) is 6.4 m, a rigid bogie's √(1 + (a/e)²) = 1.9 times longer" in text
     assert ("| pads | 300 km/h | 300 km/h | none up to 350 km/h | 280 km/h |") in text
     assert "| `cargo xtask modes` | 3 | 0.180 | none up to 350 km/h |" in text
     assert "338 km/h (10.11 Hz, `bogie lateral`)" in text

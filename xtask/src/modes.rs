@@ -51,7 +51,7 @@ pub struct Args {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Speeds(pub Vec<f64>);
 
-fn speeds(text: &str) -> std::result::Result<Speeds, String> {
+pub fn speeds(text: &str) -> std::result::Result<Speeds, String> {
     let number = |s: &str| finite(s.trim());
     let parts: Vec<&str> = text.split(':').collect();
     let list = if parts.len() == 3 {

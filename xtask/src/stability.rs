@@ -6,9 +6,11 @@ use std::path::{Path, PathBuf};
 use crate::options::{assignment, forward, positive};
 use crate::study::plots::{line_chart, Curve};
 use crate::study::{run_python, table::Table};
-use crate::{fmu, Result};
+use crate::{env, fmu, modes, Result};
 use flexiloco::contact::conicity::pair_conicity;
 use flexiloco::contact::WheelRailSetup;
+use flexiloco::vehicle::modes::WheelsetCarrier;
+use flexiloco::vehicle::VehicleConfig;
 
 /// The critical speed on straight track with and without pads, through the FlexiLoco FMU.
 ///
@@ -23,15 +25,17 @@ use flexiloco::contact::WheelRailSetup;
 /// uninterrupted run of steps meeting it): EN 14363's ΣY sliding r.m.s. above its limit
 /// (10 kN + P0/3)/2, and a persisting amplitude of at least the threshold. Below the
 /// oscillation's end new pulses every 20 km/h test whether another limit cycle can be
-/// started, and a sensitivity run repeats the descent without yaw dampers. stability.md
-/// puts beside them the linear critical speeds of modes_summary.csv (`cargo xtask modes`)
-/// and of modes_without_yaw_dampers/modes_summary.csv when present. The module docs of
-/// flexiloco.stability give every detail.
+/// started, and a sensitivity run repeats the descent without yaw dampers. First it runs
+/// the linear modal analyses stability.md puts beside them (`cargo xtask modes` at 3 mm
+/// into target/study, at 1 mm into target/study/modes_1mm, without yaw dampers into
+/// target/study/modes_without_yaw_dampers), with the `--set` values that are vehicle
+/// parameters of the modal analysis (the others, such as the integrator's, are named and
+/// apply to the FMU only). The module docs of flexiloco.stability give every detail.
 ///
 /// Writes target/study/stability.csv (variant, v_kmh, amplitude_mm, sumY_rms_kN),
 /// stability.md (critical speeds by each criterion beside the linear ones, conicity
-/// function, criteria, method, comparison with the paper) and
-/// stability.svg (limit-cycle amplitude over speed, both variants).
+/// function, criteria, method, comparison with the paper), stability.svg (limit-cycle
+/// amplitude over speed, both variants) and the modal analyses' files.
 #[derive(clap::Args, Debug)]
 pub struct Args {
     /// Worker processes (flexiloco.stability's default, or 0: one per core).
@@ -95,8 +99,69 @@ fn conicity_options() -> Result<Vec<String>> {
     Ok(options)
 }
 
+/// One linear analysis beside the descent.
+struct Linear {
+    /// Folder under target/study.
+    folder: &'static str,
+    /// Amplitude of the linearisation \[mm\].
+    amplitude: f64,
+    /// Further `--set` values.
+    sets: &'static [(&'static str, f64)],
+    /// Speeds \[km/h\] as `cargo xtask modes --speeds` takes them.
+    speeds: &'static str,
+}
+
+/// The linear analyses stability.md reads (its LINEAR and LINEAR_WITHOUT_YAW_DAMPERS).
+const LINEAR: [Linear; 3] = [
+    Linear {
+        folder: "",
+        amplitude: 3.0,
+        sets: &[],
+        speeds: "20:350:10",
+    },
+    Linear {
+        folder: "modes_1mm",
+        amplitude: 1.0,
+        sets: &[],
+        speeds: "20:350:10",
+    },
+    Linear {
+        folder: "modes_without_yaw_dampers",
+        amplitude: 3.0,
+        sets: &[("yawDamper.series", 1e3)],
+        speeds: "60:300:10",
+    },
+];
+
+/// Runs the [`LINEAR`] analyses with the `sets` the modal analysis has; returns the
+/// `--contact B0,R0` option of the centred contact with those values.
+fn linear_analyses(sets: &[(String, f64)]) -> Result<Vec<String>> {
+    let (vehicle, fmu_only): (Vec<_>, Vec<_>) = sets.iter().cloned().partition(|(name, value)| {
+        modes::apply(&mut VehicleConfig::default(), name, *value).is_ok()
+    });
+    for (name, _) in &fmu_only {
+        println!("--set {name}: not a parameter of the modal analysis; the linear analyses run without it");
+    }
+    for l in LINEAR {
+        let mut all = vehicle.clone();
+        all.extend(l.sets.iter().map(|(n, v)| (n.to_string(), *v)));
+        modes::run(modes::Args {
+            speeds: modes::speeds(l.speeds)?,
+            amplitude: l.amplitude,
+            sets: all,
+            out: Some(env::root().join("target/study").join(l.folder)),
+        })?;
+    }
+    let cfg = modes::variant(true, &vehicle)?;
+    let (b0, r0) = WheelsetCarrier::free_wheelset(&cfg, 10.0)
+        .and_then(|w| w.contact_geometry())
+        .map_err(|e| format!("the centred contact: {e}"))?;
+    Ok(vec!["--contact".to_string(), format!("{b0},{r0}")])
+}
+
 pub fn run(a: Args) -> Result<()> {
     let mut options = a.forwarded();
+    options.extend(linear_analyses(&a.sets)?);
     options.extend(conicity_options()?);
     let out = run_python("flexiloco.stability", &fmu::build(false)?, &options)?;
     let svg = draw(&out)?;

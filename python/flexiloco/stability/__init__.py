@@ -243,6 +243,8 @@ def descend(slave, variant, start=START_KMH, top=TOP_KMH, step=STEP_KMH,
     yd = {k: f"yawDamper.{k}" for k in ("damping", "series", "lateralOffset", "blowOffForce")}
     result["yaw_damper"] = {k: float(result["overrides"].get(n, slave.start_values[n]))
                             for k, n in yd.items()}
+    result["half_wheelbase_m"] = 0.5 * float(result["overrides"].get(
+        "geometry.bogieWheelbase", slave.start_values["geometry.bogieWheelbase"]))
     run = None
     try:
         run = Run(slave, variant, start / 3.6, overrides)

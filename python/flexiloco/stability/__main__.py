@@ -19,6 +19,9 @@ def main(argv=None):
     p.add_argument("--conicity", action="append", default=[], metavar="MM=VALUE",
                    help="equivalent conicity of the contact (EN 15302) at an amplitude [mm], "
                         "for the report (repeatable)")
+    p.add_argument("--contact", metavar="B0,R0",
+                   help="the centred contact's half distance b0 and rolling radius r0 [m], "
+                        "for Klingel's wavelength in the report")
     p.add_argument("--start", type=float, default=stability.START_KMH, help="first speed [km/h]")
     p.add_argument("--top", type=float, default=stability.TOP_KMH, help="highest scan speed [km/h]")
     p.add_argument("--step", type=float, default=stability.STEP_KMH, help="descent step [km/h]")
@@ -32,6 +35,15 @@ def main(argv=None):
     a = p.parse_args(argv)
     overrides = {name: value for name, value in (pair(p, "--set", item) for item in a.set)}
     conicity = dict(pair(p, "--conicity", c, number_name=True) for c in a.conicity)
+    contact = None
+    if a.contact is not None:
+        try:
+            b0, r0 = (float(x) for x in a.contact.split(","))
+        except ValueError:
+            p.error(f"--contact: expected B0,R0 in metres, got {a.contact!r}")
+        if not (b0 > 0 and r0 > 0):
+            p.error(f"--contact: B0 and R0 must be > 0, got {a.contact!r}")
+        contact = {"half_distance_m": b0, "rolling_radius_m": r0}
     for name in ("start", "top", "step", "bottom", "threshold"):
         if not getattr(a, name) > 0:
             p.error(f"--{name} must be > 0, got {getattr(a, name)}")
@@ -47,7 +59,7 @@ def main(argv=None):
     stability.write_csv(results, out / "stability.csv")
     stability_report.write(results, out / "stability.md", conicity=conicity,
                            threshold=a.threshold, wall=time.perf_counter() - t0,
-                           without_yaw_dampers=without)
+                           without_yaw_dampers=without, contact=contact)
     print(f"wrote {out / 'stability.csv'} and {out / 'stability.md'}")
     return 0
 
