@@ -23,6 +23,8 @@
 //!   suspension part). The integrator's own cost is the second's median minus evaluations ×
 //!   the rhs median.
 
+#[path = "common/arc.rs"]
+mod arc;
 #[path = "../tests/common/jacobian.rs"]
 mod jacobian;
 
@@ -31,32 +33,20 @@ use flexiloco::contact::{ContactTable, RailDisplacement, Running, WheelsetPose, 
 use flexiloco::solver::linalg::{IterationMatrix, Lu};
 use flexiloco::solver::{Method, OdeSystem};
 use flexiloco::suspension::{BogiePose, BogieSecondary};
-use flexiloco::track::{Track, TrackParams};
+use flexiloco::track::Track;
 use flexiloco::vehicle::layout::{self, DOF, STATES};
-use flexiloco::vehicle::{Locomotive, Model, VehicleConfig};
+use flexiloco::vehicle::{Locomotive, Model};
 use jacobian::jacobian;
 use std::hint::black_box;
 use std::time::Duration;
 
-fn config() -> VehicleConfig {
-    let track = TrackParams::curve_300m();
-    VehicleConfig {
-        start: track.straight_length - 10.0,
-        track,
-        speed: 80.0 / 3.6,
-        ..VehicleConfig::default()
-    }
-}
-
 fn bench(c: &mut Criterion) {
-    let cfg = config();
-    // Into the arc (it starts 110 m ahead), steady curving.
-    let t_arc = 130.0 / cfg.speed;
+    let cfg = arc::config();
+    let t_arc = arc::t_arc(&cfg);
     let mut group = c.benchmark_group("vehicle");
     group
         .sample_size(10)
         .measurement_time(Duration::from_secs(6));
-    let mut arc_state = None;
     for (name, method, rtol, atol) in [
         (
             "bs32 1e-4 (former default)",
@@ -95,11 +85,9 @@ fn bench(c: &mut Criterion) {
                 black_box(loco.advance_to(t_arc + 1.0).unwrap())
             })
         });
-        loco.restore(&snap).unwrap();
-        arc_state = Some(loco.state().to_vec());
     }
     // The parts of one evaluation, at the arc state.
-    let y = arc_state.unwrap();
+    let y = arc::state(&cfg);
     let mut model = Model::new(&cfg).unwrap();
     let mut dy = vec![0.0; STATES];
     group.bench_function("rhs", |b| {
@@ -179,7 +167,7 @@ fn bench(c: &mut Criterion) {
 
 /// What `Locomotive::new` (the FMU's instantiation and initialisation) costs, and its parts.
 fn instantiation(c: &mut Criterion) {
-    let cfg = config();
+    let cfg = arc::config();
     let mut group = c.benchmark_group("instantiation");
     group
         .sample_size(10)

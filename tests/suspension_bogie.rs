@@ -119,7 +119,7 @@ fn translations_give_hand_calculated_forces() {
             "{f:?}"
         );
         for sp in f.springs {
-            assert!(sp.beta_p.abs() < 1e-15 && rel(sp.k, k0) < 1e-12);
+            assert!(sp.beta_p().abs() < 1e-15 && rel(sp.k, k0) < 1e-12);
         }
     }
 }

@@ -179,3 +179,37 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    /// The direction given by its cosine and sine is the direction given by its angle, for
+    /// the physics and for a table (the trait's own conversion), in every quadrant.
+    #[test]
+    fn force_along_a_direction_is_the_force_at_its_angle(
+        fz in 40e3f64..110e3, beta in -PI..PI, delta in 0.0f64..0.05,
+    ) {
+        let ch = physics(default_pad());
+        let (s, c) = beta.sin_cos();
+        let (a, b) = (ch.force_along(fz, [c, s], delta).unwrap(), ch.force(fz, beta, delta).unwrap());
+        prop_assert!((a.0 - b.0).abs() <= 1e-12 * b.0.abs().max(1.0), "{a:?} {b:?}");
+        prop_assert!((a.1 - b.1).abs() <= 1e-12 * b.1.abs().max(1.0), "{a:?} {b:?}");
+        let t = &*TABLE;
+        let (a, b) = (t.force_along(fz, [c, s], delta).unwrap(), t.force(fz, beta, delta).unwrap());
+        prop_assert!((a.0 - b.0).abs() <= 1e-9 * b.0.abs().max(1.0), "{a:?} {b:?}");
+        prop_assert!((a.1 - b.1).abs() <= 1e-9 * b.1.abs().max(1.0), "{a:?} {b:?}");
+    }
+}
+
+/// The physics default written as a table and read back.
+static TABLE: std::sync::LazyLock<flexiloco::suspension::TableCharacteristic> =
+    std::sync::LazyLock::new(|| {
+        let secondary = flexiloco::suspension::BogieSecondary::new(
+            &SecondaryParams::default(),
+            flexiloco::suspension::CharacteristicSource::Physics,
+        )
+        .unwrap();
+        let path = std::env::temp_dir().join(format!("flexiloco-along-{}.csv", std::process::id()));
+        secondary.write_table(&path).unwrap();
+        let table = flexiloco::suspension::TableCharacteristic::load(&path).unwrap();
+        std::fs::remove_file(&path).unwrap();
+        table
+    });

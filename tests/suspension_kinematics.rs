@@ -24,7 +24,11 @@ fn pure_translation_gives_equal_deformations() {
     };
     for a in assemblies(&pose, VP, EP) {
         assert!((a.delta - 0.012f64.hypot(0.029)).abs() < 1e-15);
-        assert!((a.phi - 0.029f64.atan2(-0.012)).abs() < 1e-14, "{}", a.phi);
+        assert!(
+            (a.phi() - 0.029f64.atan2(-0.012)).abs() < 1e-14,
+            "{}",
+            a.phi()
+        );
     }
 }
 
@@ -49,9 +53,9 @@ fn small_rotation_gives_beta_times_radius() {
             assert!((a.delta - beta.abs() * rho).abs() < tol, "{i} {beta}");
             // direction perpendicular to the radius, against the rotation
             let [bx, by] = body_end(i, VP, EP);
-            let dot = (a.phi.cos() * bx + a.phi.sin() * by) / rho;
+            let dot = (a.phi().cos() * bx + a.phi().sin() * by) / rho;
             assert!(dot.abs() < 2.0 * beta.abs(), "{i}: {dot}");
-            let cross = bx * a.phi.sin() - by * a.phi.cos();
+            let cross = bx * a.phi().sin() - by * a.phi().cos();
             assert!(cross * beta < 0.0, "{i}");
         }
     }
@@ -74,7 +78,7 @@ proptest! {
             let (dx, dy) = (a.body[0] - px, a.body[1] - py);
             prop_assert!((dx.hypot(dy) - a.delta).abs() < 1e-12);
             if a.delta > 1e-9 {
-                let dphi = (dy.atan2(dx) - a.phi).sin();
+                let dphi = (dy.atan2(dx) - a.phi()).sin();
                 prop_assert!(dphi.abs() < 1e-9);
             }
         }

@@ -68,6 +68,8 @@ pub struct ContactPoint {
     pub rail_position: f64,
     /// Contact angle δ \[rad\], positive when the normal leans towards the track centre.
     pub contact_angle: f64,
+    /// tan δ: a wheel yawed by ψ comes closest to its rail at the lead angle ψ·tan δ.
+    pub tan_contact_angle: f64,
     /// Rolling radius \[m\].
     pub rolling_radius: f64,
     /// Lateral curvature of the wheel profile \[1/m\], positive convex.
@@ -304,7 +306,8 @@ impl WheelRail {
         let m = SIDE[j];
         // A yawed wheel comes closest to its rail at the lead angle θ = ψ·tan δ, where it
         // reaches ρ·θ²/2 lower than in the axle's vertical plane.
-        let lead = p.yaw * c.delta.tan();
+        let tan_delta = c.delta.tan();
+        let lead = p.yaw * tan_delta;
         let gap = p.w + c.gap0 - 0.5 * c.radius * lead * lead;
         let (sd, cd) = c.delta.sin_cos();
         let penetration = (-gap).max(0.0) * cd;
@@ -313,6 +316,7 @@ impl WheelRail {
             wheel_position: c.s,
             rail_position: c.u,
             contact_angle: c.delta,
+            tan_contact_angle: tan_delta,
             rolling_radius: c.radius,
             wheel_curvature: c.kappa_w,
             rail_curvature: c.kappa_r,

@@ -76,7 +76,7 @@ pub struct WheelsetForces {
 /// axle, and moved around the wheel circle by the lead angle `θ = m·ψ·tan δ` — where a yawed
 /// wheel of contact angle δ comes closest to its rail (see the module docs).
 fn placed(p: &ContactPoint, m: f64, sp: f64, cp: f64) -> (Vector3<f64>, Vector3<f64>) {
-    let theta = m * sp * p.contact_angle.tan();
+    let theta = m * sp * p.tan_contact_angle;
     let (st, ct) = rotation::sin_cos(theta);
     let rho = p.rolling_radius;
     let (y, z) = (p.position.y, p.position.z);
@@ -128,11 +128,11 @@ impl WheelRail {
                 rail: Vector3::new(0.0, rails.lateral_rate[j], rails.vertical_rate[j]),
             };
             for (slot, p) in wheel.points.iter_mut().zip(wc.points.iter()) {
-                let Some(p) = p.filter(|p| p.penetration > 0.0) else {
+                let Some(p) = p.as_ref().filter(|p| p.penetration > 0.0) else {
                     continue;
                 };
-                let (position, normal) = placed(&p, SIDE[j], sp, cp);
-                let f = self.point_force(&p, &position, &normal, &motion, v);
+                let (position, normal) = placed(p, SIDE[j], sp, cp);
+                let f = self.point_force(p, &position, &normal, &motion, v);
                 wheel.force += f.force;
                 wheel.moment += position.cross(&f.force);
                 *slot = Some(f);

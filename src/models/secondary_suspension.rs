@@ -111,7 +111,7 @@ impl Algebraic for Suspension {
         let out = &mut values.real;
         for (i, s) in f.springs.iter().enumerate() {
             let at = (vr::SPRING_OUT + 7 * i as u32) as usize;
-            out[at..at + 7].copy_from_slice(&[s.delta, s.phi, s.beta_p, s.k, s.f, s.fx, s.fy]);
+            out[at..at + 7].copy_from_slice(&[s.delta, s.phi(), s.beta_p(), s.k, s.f, s.fx, s.fy]);
         }
         let at = vr::BOGIE_FX as usize;
         out[at..at + 5].copy_from_slice(&[f.fx, f.fy, f.mz, f.gamma, f.gamma_linear]);

@@ -115,10 +115,10 @@ impl Default for SecondaryParams {
 pub struct SpringState {
     /// Horizontal deformation Δ \[m\], eq. (9).
     pub delta: f64,
-    /// Direction of the deformation φ \[rad\] from body x, eq. (10).
-    pub phi: f64,
-    /// Direction relative to the pad β_p = φ − orientation \[rad\].
-    pub beta_p: f64,
+    /// Direction of the deformation as (cos φ, sin φ), φ from body x, eq. (10).
+    pub direction: [f64; 2],
+    /// The pad's tilting direction from body x \[rad\] (the assembly's orientation).
+    pub orientation: f64,
     /// Tangent stiffness k_Δ(F_z, β_p, Δ) [N/m], eq. (5).
     pub k: f64,
     /// Force component along the deformation \[N\] (F_Δ of eq. 11 for the collinear model).
@@ -127,6 +127,18 @@ pub struct SpringState {
     pub fx: f64,
     /// Force on the bogie frame, body y \[N\].
     pub fy: f64,
+}
+
+impl SpringState {
+    /// Direction of the deformation φ \[rad\] from body x, eq. (10) (0 at Δ = 0).
+    pub fn phi(&self) -> f64 {
+        self.direction[1].atan2(self.direction[0])
+    }
+
+    /// Direction relative to the pad β_p = φ − orientation \[rad\].
+    pub fn beta_p(&self) -> f64 {
+        self.phi() - self.orientation
+    }
 }
 
 /// Result of one evaluation of a bogie's secondary suspension.
@@ -164,6 +176,8 @@ pub const GAMMA_BETA_MIN: f64 = 1e-6;
 /// The secondary suspension of one bogie (four assemblies) with its characteristic.
 pub struct BogieSecondary {
     params: SecondaryParams,
+    /// (cos, sin) of each assembly's orientation.
+    orientation_cs: [[f64; 2]; 4],
     ch: Box<dyn Characteristic>,
 }
 
@@ -205,6 +219,10 @@ impl BogieSecondary {
         params.pad.validate()?;
         Ok(Self {
             params: *params,
+            orientation_cs: params.orientation.map(|o| {
+                let (s, c) = o.sin_cos();
+                [c, s]
+            }),
             ch,
         })
     }
@@ -280,7 +298,7 @@ impl BogieSecondary {
     ) -> Result<(), SuspensionError> {
         let geo = assemblies(pose, self.params.vp, self.params.ep);
         for (i, g) in geo.iter().enumerate() {
-            let s = self.spring(g, fz[i], self.params.orientation[i])?;
+            let s = self.spring(i, g, fz[i])?;
             out.springs[i] = s;
             out.fx += s.fx;
             out.fy += s.fy;
@@ -293,33 +311,33 @@ impl BogieSecondary {
     /// One assembly's state.
     fn spring(
         &self,
+        i: usize,
         g: &AssemblyGeometry,
         fz: f64,
-        orientation: f64,
     ) -> Result<SpringState, SuspensionError> {
-        let beta_p = g.phi - orientation;
-        let (dx, dy) = (g.body[0] - g.frame[0], g.body[1] - g.frame[1]);
-        let (cp, sp) = if g.delta > 0.0 {
-            (dx / g.delta, dy / g.delta)
-        } else {
-            (1.0, 0.0)
-        };
+        let ([cp, sp], [co, so]) = (g.direction, self.orientation_cs[i]);
         let mut s = SpringState {
             delta: g.delta,
-            phi: g.phi,
-            beta_p,
+            direction: g.direction,
+            orientation: self.params.orientation[i],
             ..SpringState::default()
         };
         match self.params.model {
             ForceModel::Collinear => {
-                let (f, k) = self.ch.force(fz, beta_p, g.delta)?;
+                // (cos β_p, sin β_p) of β_p = φ − orientation.
+                let pad = [cp * co + sp * so, sp * co - cp * so];
+                let (f, k) = self.ch.force_along(fz, pad, g.delta)?;
                 (s.f, s.k, s.fx, s.fy) = (f, k, f * cp, f * sp);
                 Ok(s)
             }
             ForceModel::Orthotropic => {
-                let (so, co) = orientation.sin_cos();
+                let (dx, dy) = (g.body[0] - g.frame[0], g.body[1] - g.frame[1]);
                 let (d0, d90) = (dx * co + dy * so, dy * co - dx * so);
-                let q = [(0.0, d0.abs()), (FRAC_PI_2, d90.abs()), (beta_p, g.delta)];
+                let q = [
+                    (0.0, d0.abs()),
+                    (FRAC_PI_2, d90.abs()),
+                    (s.beta_p(), g.delta),
+                ];
                 let mut r = [(0.0, 0.0); 3];
                 self.ch.forces_at(fz, &q, &mut r)?;
                 let (f0, f90) = (r[0].0.copysign(d0), r[1].0.copysign(d90));

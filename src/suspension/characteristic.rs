@@ -50,6 +50,17 @@ pub trait Characteristic: Send + Sync {
     /// stiffness at Δ [N/m].
     fn force(&self, fz: f64, beta_p: f64, delta: f64) -> Result<ForceK, SuspensionError>;
 
+    /// [`Characteristic::force`] in the direction given as `(cos β_p, sin β_p)`, which
+    /// sources that need only the cosine (the physics) use without forming the angle.
+    fn force_along(
+        &self,
+        fz: f64,
+        [c, s]: [f64; 2],
+        delta: f64,
+    ) -> Result<ForceK, SuspensionError> {
+        self.force(fz, s.atan2(c), delta)
+    }
+
     /// [`Characteristic::force`] for several queries `q` at one vertical load, into `out`
     /// (`out[i]` for `q[i]`; extra entries of `out` are left alone). Sources override it to
     /// share the work that depends on the load only.

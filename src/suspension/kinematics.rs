@@ -31,8 +31,17 @@ pub struct AssemblyGeometry {
     pub frame: [f64; 2],
     /// Horizontal deformation Δ_i \[m\], eq. (9).
     pub delta: f64,
-    /// Direction of the deformation φ_i \[rad\] from body x, eq. (10) with atan2 (0 at Δ = 0).
-    pub phi: f64,
+    /// Direction of the deformation as (cos φ_i, sin φ_i), φ_i from body x, eq. (10);
+    /// (1, 0) at Δ = 0.
+    pub direction: [f64; 2],
+}
+
+impl AssemblyGeometry {
+    /// Direction of the deformation φ_i \[rad\] from body x, eq. (10) with atan2 (0 at
+    /// Δ = 0).
+    pub fn phi(&self) -> f64 {
+        self.direction[1].atan2(self.direction[0])
+    }
 }
 
 /// Body end of assembly `i` (0…3), eq. (6).
@@ -52,11 +61,16 @@ pub fn assemblies(pose: &BogiePose, vp: f64, ep: f64) -> [AssemblyGeometry; 4] {
             pose.y + s * body[0] + c * body[1],
         ];
         let (dx, dy) = (body[0] - frame[0], body[1] - frame[1]);
+        let delta = (dx * dx + dy * dy).sqrt();
         AssemblyGeometry {
             body,
             frame,
-            delta: (dx * dx + dy * dy).sqrt(),
-            phi: dy.atan2(dx),
+            delta,
+            direction: if delta > 0.0 {
+                [dx / delta, dy / delta]
+            } else {
+                [1.0, 0.0]
+            },
         }
     })
 }

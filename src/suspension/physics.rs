@@ -26,7 +26,7 @@
 use super::characteristic::{Characteristic, ForceK, PadParams, Query};
 use super::error::{finite, non_negative, SuspensionError};
 use super::grid::Grid;
-use super::spring::{CoilSpring, Column};
+use super::spring::{CoilSpring, Column, Stiffnesses};
 
 /// Gauss–Legendre nodes on [0, 1] and weights (8 points).
 const GL8: [(f64, f64); 8] = [
@@ -44,6 +44,8 @@ const GL8: [(f64, f64); 8] = [
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PhysicsCharacteristic {
     spring: CoilSpring,
+    /// The spring's load-independent stiffnesses.
+    stiffnesses: Stiffnesses,
     pad: PadParams,
 }
 
@@ -63,11 +65,15 @@ impl PhysicsCharacteristic {
     pub fn new(spring: CoilSpring, pad: PadParams) -> Result<Self, SuspensionError> {
         spring.validate()?;
         pad.validate()?;
-        Ok(Self { spring, pad })
+        Ok(Self {
+            spring,
+            stiffnesses: spring.stiffnesses(),
+            pad,
+        })
     }
 
     fn load(&self, fz: f64) -> Result<Loaded, SuspensionError> {
-        let col = self.spring.column(fz)?;
+        let col = self.stiffnesses.column(fz)?;
         let (a, b, c) = col.tilt_coefficients();
         let k90 = col.fixed_stiffness();
         Ok(Loaded {
@@ -105,19 +111,12 @@ impl PhysicsCharacteristic {
             .pad_stiffness(self.pad.gamma + 3.0 * self.pad.gamma3 * th * th)
     }
 
-    /// (F_Δ, k) at (β_p, Δ) for the loaded spring.
-    fn force_loaded(
-        &self,
-        l: &Loaded,
-        beta_p: f64,
-        delta: f64,
-    ) -> Result<(f64, f64), SuspensionError> {
-        finite("pad direction β_p [rad]", beta_p)?;
+    /// (F_Δ, k) at Δ for the loaded spring in the direction `c` = |cos β_p|.
+    fn force_loaded(&self, l: &Loaded, c: f64, delta: f64) -> Result<(f64, f64), SuspensionError> {
         non_negative("deformation Δ [m]", delta)?;
         if !self.pad.enabled {
             return Ok((l.k90 * delta, l.k90));
         }
-        let c = beta_p.cos().abs();
         let (c2, s2) = (c * c, 1.0 - c * c);
         let u = delta * c;
         let th_end = Self::tilt(l, u);
@@ -149,13 +148,26 @@ impl Characteristic for PhysicsCharacteristic {
     }
 
     fn force(&self, fz: f64, beta_p: f64, delta: f64) -> Result<ForceK, SuspensionError> {
-        self.force_loaded(&self.load(fz)?, beta_p, delta)
+        let c = finite("pad direction β_p [rad]", beta_p)?.cos().abs();
+        self.force_loaded(&self.load(fz)?, c, delta)
+    }
+
+    fn force_along(
+        &self,
+        fz: f64,
+        [c, s]: [f64; 2],
+        delta: f64,
+    ) -> Result<ForceK, SuspensionError> {
+        finite("pad direction cos β_p", c)?;
+        finite("pad direction sin β_p", s)?;
+        self.force_loaded(&self.load(fz)?, c.abs(), delta)
     }
 
     fn forces_at(&self, fz: f64, q: &[Query], out: &mut [ForceK]) -> Result<(), SuspensionError> {
         let l = self.load(fz)?;
         for (o, &(b, d)) in out.iter_mut().zip(q) {
-            *o = self.force_loaded(&l, b, d)?;
+            let c = finite("pad direction β_p [rad]", b)?.cos().abs();
+            *o = self.force_loaded(&l, c, d)?;
         }
         Ok(())
     }

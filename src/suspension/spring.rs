@@ -165,8 +165,32 @@ impl CoilSpring {
     /// The spring as a loaded column at `fz` \[N\]: all trigonometry of eq. (3) done once, so
     /// that stiffness and tilt for any pad stiffness are a few multiplications.
     pub(crate) fn column(&self, fz: f64) -> Result<Column, SuspensionError> {
+        self.stiffnesses().column(fz)
+    }
+
+    /// The load-independent stiffnesses the loaded column starts from.
+    pub(crate) fn stiffnesses(&self) -> Stiffnesses {
+        Stiffnesses {
+            b: self.bending_stiffness(),
+            s: self.shear_stiffness(),
+            h: self.h,
+        }
+    }
+}
+
+/// Bending stiffness B \[N·m²\], shear stiffness S \[N\] and height H \[m\] of a spring.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Stiffnesses {
+    b: f64,
+    s: f64,
+    h: f64,
+}
+
+impl Stiffnesses {
+    /// [`CoilSpring::column`] of the spring with these stiffnesses.
+    pub(crate) fn column(&self, fz: f64) -> Result<Column, SuspensionError> {
         let fz = non_negative("vertical load F_z [N]", fz)?;
-        let (b, s, h) = (self.bending_stiffness(), self.shear_stiffness(), self.h);
+        let (b, s, h) = (self.b, self.s, self.h);
         if fz >= s {
             return Err(SuspensionError::LoadAboveShear { fz, s });
         }

@@ -144,7 +144,7 @@ impl Model {
             for (k, sp) in bo.springs.iter_mut().enumerate() {
                 *sp = SpringOutputs {
                     delta: sec.springs[k].delta,
-                    phi: sec.springs[k].phi,
+                    phi: sec.springs[k].phi(),
                     f: sec.springs[k].f,
                     fz: rep.spring_fz[b][k],
                 };

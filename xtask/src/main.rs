@@ -12,6 +12,7 @@ mod fmu;
 mod holding;
 mod modes;
 mod options;
+mod profile;
 mod ssp;
 mod stability;
 mod study;
@@ -44,6 +45,7 @@ enum Command {
     Study(study::Args),
     Fmu(fmu::Args),
     Bench(bench::Args),
+    Profile(profile::Args),
     SweepBench(sweep::Args),
     Contact(contact::Args),
     Figures(figures::Args),
@@ -61,6 +63,7 @@ impl Command {
             Command::Study(a) => study::run(a),
             Command::Fmu(a) => fmu::run(a),
             Command::Bench(a) => bench::run(a),
+            Command::Profile(a) => profile::run(a),
             Command::SweepBench(a) => sweep::run(a),
             Command::Contact(a) => contact::run(a),
             Command::Figures(a) => figures::run(a),

@@ -30,7 +30,7 @@ fn every_command_has_help_and_refuses_unknown_options() {
         .get_subcommands()
         .map(|c| c.get_name().to_string())
         .collect();
-    assert_eq!(names.len(), 12);
+    assert_eq!(names.len(), 13);
     for name in &names {
         let e = parse(name, &["--help"]).unwrap_err();
         assert_eq!(
@@ -53,6 +53,8 @@ fn bad_and_missing_values_are_usage_errors() {
         ("study", &["--cant", "x"][..], ErrorKind::ValueValidation),
         ("study", &["--jobs", "2.5"], ErrorKind::ValueValidation),
         ("study", &["--jobs"], ErrorKind::InvalidValue),
+        ("profile", &["--evaluations", "0"], ErrorKind::ValueValidation),
+        ("profile", &["--top", "-1"], ErrorKind::UnknownArgument),
         (
             "sweep-bench",
             &["--workers", "0"],

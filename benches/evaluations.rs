@@ -1,0 +1,50 @@
+//! `cargo bench --bench evaluations -- [N]`: N evaluations (default 20 000) of the
+//! locomotive's equations of motion at the steady-curving state of `cargo bench --bench
+//! vehicle` (the 300 m arc at 80 km/h): the fixed workload whose instructions `cargo xtask
+//! profile` counts. Prints the sum of one derivative over the evaluations, so that none is
+//! optimised away.
+
+#[path = "common/arc.rs"]
+mod arc;
+
+use std::hint::black_box;
+use std::process::ExitCode;
+
+use flexiloco::solver::OdeSystem;
+use flexiloco::vehicle::layout::STATES;
+use flexiloco::vehicle::Model;
+
+fn main() -> ExitCode {
+    // cargo passes --bench to a bench target without a harness.
+    let args: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| a != "--bench")
+        .collect();
+    let n = match args.as_slice() {
+        [] => 20_000,
+        [n] => match n.parse::<u64>() {
+            Ok(n) => n,
+            Err(_) => {
+                eprintln!("evaluations: '{n}' is not a count of evaluations (0, 1, 2, …)");
+                return ExitCode::from(2);
+            }
+        },
+        _ => {
+            eprintln!("evaluations: expected at most one argument, the count; got {args:?}");
+            return ExitCode::from(2);
+        }
+    };
+    let cfg = arc::config();
+    let (t, y) = (arc::t_arc(&cfg), arc::state(&cfg));
+    let mut model = Model::new(&cfg).expect("the default vehicle builds");
+    let mut dy = vec![0.0; STATES];
+    let mut sum = 0.0;
+    for _ in 0..n {
+        model
+            .rhs(black_box(t), black_box(&y), &mut dy)
+            .expect("the arc state evaluates");
+        sum += dy[0];
+    }
+    println!("{n} evaluations, Σ dy[0] = {sum}");
+    ExitCode::SUCCESS
+}
