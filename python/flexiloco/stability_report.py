@@ -477,6 +477,57 @@ def _summary_rows(results, linear):
     return "\n".join(rows)
 
 
+# The section of modes.md (written by `cargo xtask modes`) that `write` fills in.
+MODES_SECTION = "## Non-linear critical speeds"
+
+
+def modes_section(results, linear):
+    """modes.md's section on the non-linear critical speeds: both criteria and the persisting
+    oscillation per variant beside each linear result found (`linear` as in `write`), and the
+    paper's finding."""
+    found = [(command, f) for _, command, f in linear if f is not None]
+    head = "".join(f" linear, {f['amplitude_mm']:g} mm |" for _, f in found)
+    rows = "\n".join(
+        f"| {v} |" + "".join(f" {_linear_cell(f, v)} |" for _, f in found)
+        + f" {_by(results[v], 'critical_sumY_kmh')} | {_by(results[v], 'critical_amplitude_kmh')}"
+        f" | {_fmt(results[v]['persisting_kmh'])} |"
+        for v in st.VARIANTS)
+    crit = {v: results[v]["critical_sumY_kmh"] for v in st.VARIANTS}
+    if crit["pads"] is not None and crit["nopads"] is not None:
+        verdict = (f"by the ΣY criterion {crit['pads']:.0f} km/h with pads and "
+                   f"{crit['nopads']:.0f} km/h without")
+    else:
+        verdict = "the non-linear descent finds no critical speed by the ΣY criterion for " + (
+            "either variant" if crit["pads"] is None and crit["nopads"] is None
+            else "one variant")
+    return f"""{MODES_SECTION}
+
+From `cargo xtask stability` (stability.md: criteria, method, every step):
+
+| variant |{head} non-linear, EN 14363 ΣY | non-linear, amplitude | oscillation persists down to |
+|---|{"---|" * len(found)}---|---|---|
+{rows}
+
+The paper (§4, §5): with the tilting pads the critical speed is (significantly) lower than
+without. Here {verdict}; stability.md, "Comparison with the paper", explains it.
+"""
+
+
+def update_modes(path, section):
+    """Replaces MODES_SECTION of the modes.md at `path`, up to its next heading, by `section`;
+    False when the file or the section is absent."""
+    if not path.exists():
+        return False
+    text = path.read_text()
+    start = text.find(MODES_SECTION + "\n")
+    if start < 0:
+        return False
+    end = text.find("\n## ", start + len(MODES_SECTION))
+    end = len(text) if end < 0 else end + 1
+    path.write_text(text[:start] + section + "\n" + text[end:])
+    return True
+
+
 def write(results, path, conicity=None, threshold=st.THRESHOLD_MM, wall=None,
           without_yaw_dampers=None, contact=None):
     """Writes the report for `results` ({variant: result of `stability.descend`}) and the
@@ -485,7 +536,8 @@ def write(results, path, conicity=None, threshold=st.THRESHOLD_MM, wall=None,
     the centred contact's {"half_distance_m", "rolling_radius_m"} for Klingel's wavelength
     (the comparison leaves it out when None). The linear
     results of LINEAR and LINEAR_WITHOUT_YAW_DAMPERS are read from the folder of `path`
-    where present."""
+    where present, and the non-linear critical speeds go into that folder's modes.md
+    (`modes_section`) when it has the section."""
     conicity = conicity or {}
     linear = [(folder, command, read_linear(path.parent / folder)) for folder, command in LINEAR]
     without_linear = read_linear(path.parent / LINEAR_WITHOUT_YAW_DAMPERS[0])
@@ -549,3 +601,4 @@ Amplitude (last third) / amplitude (first third) / ΣY sliding r.m.s. / f0 per w
 {_steps_table(results)}
 """
     path.write_text(text)
+    update_modes(path.parent / "modes.md", modes_section(results, linear))

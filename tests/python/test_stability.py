@@ -203,7 +203,8 @@ def test_report_puts_the_linear_critical_speed_beside_the_non_linear_one(tmp_pat
         "variant,critical_kmh,freq_hz,label\npads,,,\nnopads,,,\n")
     (tmp_path / "modes.md").write_text(
         "Wheelsets' lateral motion linearised harmonically at 3.0 mm (default); "
-        "Speeds 20…350 km/h; 52 modes\n")
+        "Speeds 20…350 km/h; 52 modes\n\n## Non-linear critical speeds\n\nNot run.\n\n"
+        "## The critical mode\n\nNone.\n")
     (tmp_path / "modes_1mm").mkdir()
     (tmp_path / "modes_1mm" / "modes_summary.csv").write_text(
         "variant,critical_kmh,freq_hz,label\npads,338.0,10.110,bogie lateral\n"
@@ -224,3 +225,10 @@ def test_report_puts_the_linear_critical_speed_beside_the_non_linear_one(tmp_pat
     assert "338 km/h (10.11 Hz, `bogie lateral`)" in text
     assert "has 1 mm at 285 km/h" in text
     assert "Not found" not in text.split("## Comparison")[0]
+    # modes.md gets the non-linear critical speeds beside its linear ones, its other
+    # sections kept.
+    modes = (tmp_path / "modes.md").read_text()
+    assert "Not run." not in modes and modes.endswith("## The critical mode\n\nNone.\n")
+    assert ("| pads | none up to 350 km/h | 338 km/h (10.11 Hz, `bogie lateral`) | 300 km/h | "
+            "300 km/h | 280 km/h |") in modes, modes
+    assert "by the ΣY criterion 300 km/h with pads and 300 km/h without" in modes

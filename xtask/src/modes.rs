@@ -28,7 +28,8 @@ pub const VARIANTS: [(&str, bool); 2] = [("pads", true), ("nopads", false)];
 /// process (no FMU). Writes into the output folder: modes.csv (variant, v_kmh, freq_hz,
 /// damping_ratio, label: the ten least-damped oscillatory modes above 0.3 Hz per speed and
 /// variant), modes_summary.csv (variant, critical_kmh, freq_hz, label), modes.md (tables,
-/// method, sensitivity, interpretation), modes_damping_{pads,nopads}.svg and
+/// method, sensitivity, interpretation, and a section for the non-linear critical speeds
+/// that `cargo xtask stability` fills in), modes_damping_{pads,nopads}.svg and
 /// modes_root_locus_{pads,nopads}.svg.
 #[derive(clap::Args, Debug)]
 pub struct Args {

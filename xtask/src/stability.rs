@@ -35,7 +35,8 @@ use flexiloco::vehicle::VehicleConfig;
 /// Writes target/study/stability.csv (variant, v_kmh, amplitude_mm, sumY_rms_kN),
 /// stability.md (critical speeds by each criterion beside the linear ones, conicity
 /// function, criteria, method, comparison with the paper), stability.svg (limit-cycle
-/// amplitude over speed, both variants) and the modal analyses' files.
+/// amplitude over speed, both variants) and the modal analyses' files; target/study/modes.md
+/// gets the non-linear critical speeds beside its linear ones.
 #[derive(clap::Args, Debug)]
 pub struct Args {
     /// Worker processes (flexiloco.stability's default, or 0: one per core).

@@ -53,7 +53,11 @@ fn bad_and_missing_values_are_usage_errors() {
         ("study", &["--cant", "x"][..], ErrorKind::ValueValidation),
         ("study", &["--jobs", "2.5"], ErrorKind::ValueValidation),
         ("study", &["--jobs"], ErrorKind::InvalidValue),
-        ("profile", &["--evaluations", "0"], ErrorKind::ValueValidation),
+        (
+            "profile",
+            &["--evaluations", "0"],
+            ErrorKind::ValueValidation,
+        ),
         ("profile", &["--top", "-1"], ErrorKind::UnknownArgument),
         (
             "sweep-bench",

@@ -80,6 +80,10 @@ fn shares(m: &Mode, coords: &[(shape::Coordinate, f64)]) -> String {
         .join(", ")
 }
 
+/// The heading of the section of modes.md that `cargo xtask stability` fills in (its
+/// python/flexiloco/stability_report.py replaces the section up to the next heading).
+pub const NON_LINEAR_HEADING: &str = "## Non-linear critical speeds";
+
 pub fn markdown(i: &Inputs) -> String {
     let mut o = String::new();
     let w = &mut o;
@@ -167,6 +171,12 @@ pub fn markdown(i: &Inputs) -> String {
         ),
     };
     let _ = writeln!(w, "\nLinear result: {finding}\n");
+    let _ = writeln!(
+        w,
+        "{NON_LINEAR_HEADING}\n\nNot run for this vehicle: `cargo xtask stability` runs these \
+         modal analyses and the non-linear speed descent, and writes the non-linear critical \
+         speeds here beside the linear ones.\n"
+    );
     let _ = writeln!(w, "## The critical mode\n");
     if crit.iter().all(Option::is_none) {
         let _ = writeln!(w, "None in the range.\n");
