@@ -44,8 +44,9 @@ impl Case {
     }
 }
 
-/// Y and Q of the eight wheels every communication step, and the evaluations spent.
-fn run(case: Case) -> (Vec<[f64; 16]>, u64, u64) {
+/// Y and Q of the eight wheels every communication step, the evaluations and the steps
+/// spent; the error of a run that failed (a loose tolerance can let the wheels lift off).
+fn run(case: Case) -> Result<(Vec<[f64; 16]>, u64, u64), String> {
     let mut track = TrackParams::curve_300m();
     track.straight_length = 1120.0;
     let mut cfg = VehicleConfig {
@@ -78,14 +79,15 @@ fn run(case: Case) -> (Vec<[f64; 16]>, u64, u64) {
             )
             .unwrap();
         loco.set_rails(rails);
-        loco.advance_to(STEP * f64::from(k)).unwrap();
+        loco.advance_to(STEP * f64::from(k))
+            .map_err(|e| format!("at {:.3} s: {e}", loco.time()))?;
         rails.settle(loco.time());
         loco.set_rails(rails);
         before = rails;
         out.push(wheel_forces(loco.outputs()));
     }
     let o = loco.outputs();
-    (out, o.rhs_evaluations, o.solver_steps)
+    Ok((out, o.rhs_evaluations, o.solver_steps))
 }
 
 /// RMS error over RMS variation of the reference after 2 s (past the run-in) \[%\]: (Y, Q).
@@ -109,14 +111,14 @@ fn relative_error(reference: &[[f64; 16]], x: &[[f64; 16]]) -> (f64, f64) {
 #[test]
 #[ignore = "a measurement of several seconds in release"]
 fn auto_on_rough_track_is_as_accurate_as_ros34pw2_for_less_work() {
-    let (reference, ..) = run(Case::new(Method::Ros34Pw2, 1e-6));
+    let (reference, ..) = run(Case::new(Method::Ros34Pw2, 1e-6)).unwrap();
     let mut rows = Vec::new();
     for (name, method) in [
         ("ros34pw2", Method::Ros34Pw2),
         ("auto", Method::Auto),
         ("bogackiShampine32", Method::BogackiShampine32),
     ] {
-        let (x, evaluations, steps) = run(Case::new(method, 1e-3));
+        let (x, evaluations, steps) = run(Case::new(method, 1e-3)).unwrap();
         let (ey, eq) = relative_error(&reference, &x);
         println!(
             "{name}: {steps} steps, {evaluations} evaluations; RMS error / RMS variation \
@@ -154,6 +156,7 @@ fn no_method_reaches_the_evaluation_budget_of_50x_at_a_usable_accuracy() {
             spin_inertia,
             ..Case::new(Method::Ros34Pw2, 1e-6)
         })
+        .unwrap()
         .0
     });
     let methods = [
@@ -172,13 +175,20 @@ fn no_method_reaches_the_evaluation_budget_of_50x_at_a_usable_accuracy() {
                     spin_inertia,
                     ..Case::new(method, 1e-3)
                 };
-                let (x, evaluations, steps) = run(case);
+                let label = format!("spin inertia x{spin_inertia}, atol {atol:.0e}, {name}");
+                let (x, evaluations, steps) = match run(case) {
+                    Ok(r) => r,
+                    Err(e) => {
+                        // Not usable at any accuracy.
+                        println!("{label}: failed {e}");
+                        continue;
+                    }
+                };
                 let (ey, eq) = relative_error(&reference[r], &x);
                 let per_second = evaluations as f64 / END;
                 println!(
-                    "spin inertia x{spin_inertia}, atol {atol:.0e}, {name}: {steps} steps, \
-                     {per_second:.0} evaluations per simulated second; RMS error / RMS \
-                     variation Y {ey:.2} %, Q {eq:.2} %"
+                    "{label}: {steps} steps, {per_second:.0} evaluations per simulated \
+                     second; RMS error / RMS variation Y {ey:.2} %, Q {eq:.2} %"
                 );
                 rows.push((ey.max(eq), per_second));
             }
