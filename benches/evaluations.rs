@@ -1,8 +1,9 @@
 //! `cargo bench --bench evaluations -- [N]`: N evaluations (default 20 000) of the
 //! locomotive's equations of motion at the steady-curving state of `cargo bench --bench
 //! vehicle` (the 300 m arc at 80 km/h): the fixed workload whose instructions `cargo xtask
-//! profile` counts. Prints the sum of one derivative over the evaluations, so that none is
-//! optimised away.
+//! profile` counts. One evaluation before them builds the contact table's nodes the state
+//! touches (they are searched on first use), so that N = 0 holds every one-off cost. Prints
+//! the sum of one derivative over the evaluations, so that none is optimised away.
 
 #[path = "common/arc.rs"]
 mod arc;
@@ -38,6 +39,7 @@ fn main() -> ExitCode {
     let (t, y) = (arc::t_arc(&cfg), arc::state(&cfg));
     let mut model = Model::new(&cfg).expect("the default vehicle builds");
     let mut dy = vec![0.0; STATES];
+    model.rhs(t, &y, &mut dy).expect("the arc state evaluates");
     let mut sum = 0.0;
     for _ in 0..n {
         model

@@ -226,6 +226,7 @@ impl Track {
     }
 
     /// Geometry at distance `s` \[m\]; fails only for non-finite `s`.
+    #[inline]
     pub fn at(&self, s: f64) -> Result<TrackPoint, TrackError> {
         if !s.is_finite() {
             return Err(TrackError::NonFiniteDistance { s });
