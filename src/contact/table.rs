@@ -231,17 +231,20 @@ impl ContactTable {
         pose: &WheelsetPose,
         rails: &RailDisplacement,
     ) -> Result<WheelsetContact, ContactError> {
-        self.lookup(pose, rails, false)
+        let mut out = WheelsetContact::default();
+        self.lookup(pose, rails, false, &mut out)?;
+        Ok(out)
     }
 
-    /// Contact points from the table; with `touching` only the penetrating ones.
+    /// Contact points from the table into `out` (which starts empty); with `touching` only
+    /// the penetrating ones.
     fn lookup(
         &self,
         pose: &WheelsetPose,
         rails: &RailDisplacement,
         touching: bool,
-    ) -> Result<WheelsetContact, ContactError> {
-        let mut out = WheelsetContact::default();
+        out: &mut WheelsetContact,
+    ) -> Result<(), ContactError> {
         let sides = self.pair.side_poses(pose, rails);
         for (j, (wheel, p)) in out.wheels.iter_mut().zip(&sides).enumerate() {
             let cands = self.interpolate(p.u, p.theta, touching.then_some(p.w))?;
@@ -249,7 +252,7 @@ impl ContactTable {
                 *slot = c.as_ref().map(|c| self.pair.point(c, j, p));
             }
         }
-        Ok(out)
+        Ok(())
     }
 
     /// Rail-on-wheel forces of a wheelset from the table: what time integration calls.
@@ -261,8 +264,26 @@ impl ContactTable {
         running: &Running,
         rails: &RailDisplacement,
     ) -> Result<WheelsetForces, ContactError> {
-        let contact = self.lookup(pose, rails, true)?;
-        Ok(self.pair.forces(&contact, pose, rates, running, rails))
+        let mut out = WheelsetForces::default();
+        self.forces_into(pose, rates, running, rails, &mut out)?;
+        Ok(out)
+    }
+
+    /// [`ContactTable::forces`] into `out` (overwritten): what the equations of motion call,
+    /// without moving the result.
+    pub fn forces_into(
+        &self,
+        pose: &WheelsetPose,
+        rates: &WheelsetRates,
+        running: &Running,
+        rails: &RailDisplacement,
+        out: &mut WheelsetForces,
+    ) -> Result<(), ContactError> {
+        let mut contact = WheelsetContact::default();
+        self.lookup(pose, rails, true, &mut contact)?;
+        self.pair
+            .forces_into(&contact, pose, rates, running, rails, out);
+        Ok(())
     }
 }
 

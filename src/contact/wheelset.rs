@@ -108,6 +108,23 @@ impl WheelRail {
         running: &Running,
         rails: &RailDisplacement,
     ) -> WheelsetForces {
+        let mut out = WheelsetForces::default();
+        self.forces_into(contact, pose, rates, running, rails, &mut out);
+        out
+    }
+
+    /// [`WheelRail::forces`] into `out` (overwritten): what the equations of motion call,
+    /// without moving the result.
+    pub fn forces_into(
+        &self,
+        contact: &WheelsetContact,
+        pose: &WheelsetPose,
+        rates: &WheelsetRates,
+        running: &Running,
+        rails: &RailDisplacement,
+        out: &mut WheelsetForces,
+    ) {
+        *out = WheelsetForces::default();
         let v = running.speed;
         let (sp, cp) = rotation::sin_cos(pose.yaw);
         let (sr, cr) = rotation::sin_cos(pose.roll);
@@ -120,7 +137,6 @@ impl WheelRail {
             spin * sr + rates.yaw_rate + v * running.curvature,
         );
         let centre = Vector3::new(v - v * running.curvature * pose.y, rates.y_dot, rates.z_dot);
-        let mut out = WheelsetForces::default();
         for (j, (wheel, wc)) in out.wheels.iter_mut().zip(contact.wheels.iter()).enumerate() {
             let motion = Motion {
                 omega,
@@ -138,7 +154,6 @@ impl WheelRail {
                 *slot = Some(f);
             }
         }
-        out
     }
 
     fn point_force(

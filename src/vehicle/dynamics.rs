@@ -13,7 +13,7 @@ use super::layout::{
 use super::loads::Loads;
 use super::model::Model;
 use super::params::BOGIES;
-use crate::contact::{RailDisplacement, Running, WheelsetPose, WheelsetRates};
+use crate::contact::{RailDisplacement, Running, WheelsetForces, WheelsetPose, WheelsetRates};
 use crate::solver::{OdeSystem, RhsError};
 use crate::track::{FrameMotion, TrackPoint, WheelSide};
 
@@ -116,9 +116,9 @@ impl Model {
             speed: v,
             curvature: tp.curvature,
         };
-        let f = self
-            .table
-            .forces(&pose, &rates, &running, &rails)
+        let mut f = WheelsetForces::default();
+        self.table
+            .forces_into(&pose, &rates, &running, &rails, &mut f)
             .map_err(|reason| Failure::Contact {
                 wheelset: i + 1,
                 reason,
