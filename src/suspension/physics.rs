@@ -87,14 +87,17 @@ impl PhysicsCharacteristic {
     }
 
     /// Tilt θ \[rad\] at deformation `u` ≥ 0 along the pad's tilting direction: root of
-    /// θ·(lin + cub·θ²) = a·u by Newton's method from the linear tilt (an upper bound, and
-    /// the function is convex for θ > 0, so the iterates fall monotonically).
+    /// θ·(lin + cub·θ²) = a·u by Newton's method from θ₀/(1 + cub·θ₀²/lin), θ₀ = a·u/lin the
+    /// linear tilt. θ₀ bounds the root from above, so the start bounds it from below, within
+    /// about 2·(cub·θ₀²/lin)² relative; the function is convex for θ > 0, so from the first
+    /// iterate on the iterates fall monotonically.
     fn tilt(l: &Loaded, u: f64) -> f64 {
         let rhs = l.a * u;
-        let mut th = rhs / l.lin;
+        let linear = rhs / l.lin;
         if l.cub == 0.0 {
-            return th;
+            return linear;
         }
+        let mut th = linear / (1.0 + l.cub * linear * linear / l.lin);
         for _ in 0..60 {
             let step = (th * (l.lin + l.cub * th * th) - rhs) / (l.lin + 3.0 * l.cub * th * th);
             th -= step;
