@@ -12,7 +12,8 @@
 //!   through the Schur complement on the 62 velocity and internal states, as the integrator
 //!   does it. The Rosenbrock second's cost split: stage evaluations × `rhs`, Jacobians × 66 ×
 //!   `rhs` (the coloured Jacobian), factorisations × `W factor`, 4 × steps × `W solve`.
-//! * `vehicle/rhs` — one evaluation of the equations of motion in the arc.
+//! * `vehicle/rhs` — one evaluation of the equations of motion in the arc;
+//!   `vehicle/rhs on straight track` — at 120 km/h on straight track.
 //! * `instantiation/Locomotive::new` — building the locomotive (what the FMU's
 //!   instantiation and initialisation cost), beside its parts: the wheel–rail pair
 //!   (`WheelRailSetup::build`), the contact table as built now (storage only, the nodes are
@@ -23,8 +24,8 @@
 //!   suspension part). The integrator's own cost is the second's median minus evaluations ×
 //!   the rhs median.
 
-#[path = "common/arc.rs"]
-mod arc;
+#[path = "common/cases.rs"]
+mod cases;
 #[path = "../tests/common/jacobian.rs"]
 mod jacobian;
 
@@ -41,8 +42,8 @@ use std::hint::black_box;
 use std::time::Duration;
 
 fn bench(c: &mut Criterion) {
-    let cfg = arc::config();
-    let t_arc = arc::t_arc(&cfg);
+    let arc = cases::arc();
+    let (cfg, t_arc) = (arc.cfg.clone(), arc.t);
     let mut group = c.benchmark_group("vehicle");
     group
         .sample_size(10)
@@ -87,11 +88,21 @@ fn bench(c: &mut Criterion) {
         });
     }
     // The parts of one evaluation, at the arc state.
-    let y = arc::state(&cfg);
+    let y = arc.state();
     let mut model = Model::new(&cfg).unwrap();
     let mut dy = vec![0.0; STATES];
     group.bench_function("rhs", |b| {
         b.iter(|| model.rhs(black_box(t_arc), black_box(&y), &mut dy).unwrap())
+    });
+    let straight = cases::straight();
+    let y_straight = straight.state();
+    let mut on_straight = Model::new(&straight.cfg).unwrap();
+    group.bench_function("rhs on straight track", |b| {
+        b.iter(|| {
+            on_straight
+                .rhs(black_box(straight.t), black_box(&y_straight), &mut dy)
+                .unwrap()
+        })
     });
     // The linear algebra of the Rosenbrock-W step on the vehicle's own Jacobian.
     let jac = jacobian(&mut model, t_arc, &y);
@@ -167,7 +178,7 @@ fn bench(c: &mut Criterion) {
 
 /// What `Locomotive::new` (the FMU's instantiation and initialisation) costs, and its parts.
 fn instantiation(c: &mut Criterion) {
-    let cfg = arc::config();
+    let cfg = cases::arc().cfg;
     let mut group = c.benchmark_group("instantiation");
     group
         .sample_size(10)

@@ -163,7 +163,8 @@ pub struct Track {
     params: TrackParams,
     /// Section ends s1..s4 and the total length \[m\].
     ends: [f64; 5],
-    /// The arc's cant angle φ = σ·atan(D/2s0) \[rad\] and its (sin, cos), computed once.
+    /// The arc's cant angle φ = σ·atan(D/2s0) \[rad\] and its (sin, cos), computed once (the
+    /// straights have none).
     arc_cant_angle: (f64, (f64, f64)),
 }
 
@@ -265,6 +266,7 @@ impl Track {
         let w = 1.0 / (1.0 + q * q);
         let (cant_angle, cant_angle_sin_cos) = match section {
             Section::Arc => self.arc_cant_angle,
+            Section::EntryStraight | Section::ExitStraight => (0.0, (0.0, 1.0)),
             _ => cant_angle(sigma * q),
         };
         Ok(TrackPoint {

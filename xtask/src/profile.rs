@@ -10,8 +10,8 @@ use crate::{env, Result};
 /// Instructions per evaluation of the equations of motion, by source file (callgrind).
 ///
 /// Runs benches/evaluations.rs (release) twice under valgrind's callgrind, with no and with
-/// N evaluations at the steady-curving state of `cargo bench --bench vehicle` (the 300 m arc
-/// at 80 km/h), and prints the difference per evaluation: the total, the share of each part
+/// N evaluations at one state (`--case`: the steady-curving state of `cargo bench --bench
+/// vehicle` in the 300 m arc at 80 km/h, or straight track at 120 km/h), and prints the difference per evaluation: the total, the share of each part
 /// of the library (contact, suspension, vehicle, track: code inlined from another of its
 /// files counts where it is written, the Rust library's inlined arithmetic and iterators in
 /// the module of the function it is inlined into), of libm and of libc, and the source
@@ -23,6 +23,9 @@ pub struct Args {
     /// Evaluations counted.
     #[arg(long, value_name = "N", default_value_t = 20_000, value_parser = clap::value_parser!(u64).range(1..))]
     pub evaluations: u64,
+    /// The state evaluated: `arc` (300 m curve, 80 km/h) or `straight` (120 km/h).
+    #[arg(long, value_name = "CASE", default_value = "arc", value_parser = ["arc", "straight"])]
+    pub case: String,
     /// Source files listed.
     #[arg(long, value_name = "N", default_value_t = 15)]
     pub top: usize,
@@ -32,12 +35,12 @@ pub fn run(a: Args) -> Result<()> {
     if Command::new("valgrind").arg("--version").output().is_err() {
         return Err("valgrind is not installed (Debian: apt-get install valgrind)".into());
     }
-    let dir = env::root().join("target/profile");
+    let dir = env::root().join("target/profile").join(&a.case);
     std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let mut costs = Vec::new();
     for n in [0, a.evaluations] {
         let out = dir.join(format!("callgrind.{n}"));
-        callgrind(&out, n)?;
+        callgrind(&out, &a.case, n)?;
         costs.push(self_costs(&out)?);
     }
     let n = a.evaluations as f64;
@@ -49,8 +52,8 @@ pub fn run(a: Args) -> Result<()> {
     }
     let total: f64 = parts.values().sum();
     println!(
-        "{total:.0} instructions per evaluation ({} evaluations counted)",
-        a.evaluations
+        "{total:.0} instructions per evaluation ({} evaluations counted, {})",
+        a.evaluations, a.case
     );
     println!("\nby part:");
     for (p, v) in sorted(parts).into_iter().take_while(|(_, v)| *v >= 0.5) {
@@ -70,16 +73,23 @@ fn sorted(map: BTreeMap<String, f64>) -> Vec<(String, f64)> {
     v
 }
 
-/// Runs the evaluations bench with `n` evaluations under callgrind into `out`.
-fn callgrind(out: &Path, n: u64) -> Result<()> {
+/// Runs the evaluations bench on `case` with `n` evaluations under callgrind into `out`.
+fn callgrind(out: &Path, case: &str, n: u64) -> Result<()> {
     let runner = format!(
         "valgrind --tool=callgrind --callgrind-out-file={}",
         out.display()
     );
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut cmd = Command::new(cargo);
-    cmd.args(["bench", "--bench", "evaluations", "--", &n.to_string()])
-        .env("CARGO_TARGET_X86_64_UNKNOWN_LINUX_GNU_RUNNER", runner);
+    cmd.args([
+        "bench",
+        "--bench",
+        "evaluations",
+        "--",
+        case,
+        &n.to_string(),
+    ])
+    .env("CARGO_TARGET_X86_64_UNKNOWN_LINUX_GNU_RUNNER", runner);
     env::libclang_env(&mut cmd)?;
     env::run(&mut cmd)
 }

@@ -59,6 +59,7 @@ fn bad_and_missing_values_are_usage_errors() {
             ErrorKind::ValueValidation,
         ),
         ("profile", &["--top", "-1"], ErrorKind::UnknownArgument),
+        ("profile", &["--case", "curve"], ErrorKind::InvalidValue),
         (
             "sweep-bench",
             &["--workers", "0"],
