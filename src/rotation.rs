@@ -1,5 +1,6 @@
-//! Sine and cosine of the bodies' rotation angles (yaw, roll of wheelsets and bogies), which
-//! stay small: a polynomial below [`SMALL`] instead of the library call.
+//! Sine and cosine of the bodies' rotation angles (yaw, roll of wheelsets and bogies) and of
+//! the tread contacts' contact angles, which stay small: a polynomial below [`SMALL`] instead
+//! of the library call.
 
 /// Angles below this magnitude \[rad\] take the Taylor polynomials of [`sin_cos`].
 pub const SMALL: f64 = 0.0625;

@@ -306,10 +306,10 @@ impl WheelRail {
         let m = SIDE[j];
         // A yawed wheel comes closest to its rail at the lead angle θ = ψ·tan δ, where it
         // reaches ρ·θ²/2 lower than in the axle's vertical plane.
-        let tan_delta = c.delta.tan();
+        let (sd, cd) = rotation::sin_cos(c.delta);
+        let tan_delta = sd / cd;
         let lead = p.yaw * tan_delta;
         let gap = p.w + c.gap0 - 0.5 * c.radius * lead * lead;
-        let (sd, cd) = c.delta.sin_cos();
         let penetration = (-gap).max(0.0) * cd;
         let root = penetration.sqrt();
         ContactPoint {
