@@ -37,6 +37,20 @@ fn similar(an: &ModalAnalysis, v: f64, like: &Mode) -> Mode {
         .unwrap()
 }
 
+/// The mode of `an` at `v` \[m/s\] most like `like` and its run from `start` \[m\]
+/// ([`measured`]).
+fn mode_and_run(
+    an: &ModalAnalysis,
+    cfg: &VehicleConfig,
+    v: f64,
+    like: &Mode,
+    start: f64,
+) -> (Mode, Run) {
+    let mode = similar(an, v, like);
+    let run = measured(an, cfg, v, &mode, start);
+    (mode, run)
+}
+
 /// The least-damped oscillatory mode above 0.3 Hz at `v` \[m/s\].
 fn least_damped_mode(an: &ModalAnalysis, v: f64) -> Mode {
     an.spectrum(v)
@@ -170,13 +184,8 @@ fn hunting_on_a_cone_grows_and_decays_at_the_eigenvalues_rate() {
     let hunting = least_damped_mode(&an, 1.2 * critical);
     for (factor, start) in [(1.2, 0.75e-3), (0.8, 1.3e-3)] {
         let v = factor * critical;
-        let mode = similar(&an, v, &hunting);
-        let Run {
-            sigma,
-            frequency: f,
-            range,
-        } = measured(&an, &cfg, v, &mode, start);
-        let l = mode.eigenvalue;
+        let (mode, run) = mode_and_run(&an, &cfg, v, &hunting, start);
+        let (l, sigma, f, range) = (mode.eigenvalue, run.sigma, run.frequency, run.range);
         println!(
             "cone (λe {:.3}), critical {:.1} km/h; at {:.1} km/h {}: linear σ {:.3} /s at {:.3} Hz, time domain σ {sigma:.3} /s at {f:.3} Hz",
             cone(amplitude),
@@ -207,13 +216,8 @@ fn hunting_on_s1002_grows_above_and_decays_below_the_linear_critical_speed() {
     // Growing from below the amplitude, decaying from above it.
     for (kmh, start) in [(380.0, 0.85e-3), (320.0, 1.2e-3)] {
         let v = kmh / 3.6;
-        let mode = similar(&an, v, &hunting);
-        let Run {
-            sigma,
-            frequency: f,
-            range,
-        } = measured(&an, &cfg, v, &mode, start);
-        let l = mode.eigenvalue;
+        let (mode, run) = mode_and_run(&an, &cfg, v, &hunting, start);
+        let (l, sigma, f, range) = (mode.eigenvalue, run.sigma, run.frequency, run.range);
         let rates: Vec<f64> = range
             .iter()
             .map(|&a| similar(&at(a), v, &mode).eigenvalue.re)

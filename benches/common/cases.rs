@@ -1,6 +1,7 @@
 //! The benchmarks' running cases: the vehicle, and the time at which its state is taken.
 
 use flexiloco::track::TrackParams;
+use flexiloco::vehicle::modes::on_straight;
 use flexiloco::vehicle::{Locomotive, VehicleConfig};
 
 /// A vehicle configuration and a time \[s\] on its track.
@@ -23,18 +24,13 @@ pub fn arc() -> Case {
     Case { cfg, t }
 }
 
-/// Straight track: the default vehicle at 120 km/h on a 1 km straight (the coupled
-/// system's experiment without its irregularities), 5 s after the start.
+/// Straight track: the default vehicle at 120 km/h on a long straight without cant
+/// ([`on_straight`], as the modal analysis has it), 5 s after the start.
 pub fn straight() -> Case {
-    let mut track = TrackParams::curve_300m();
-    track.straight_length = 1120.0;
-    let cfg = VehicleConfig {
-        start: 20.0,
-        track,
-        speed: 120.0 / 3.6,
-        ..VehicleConfig::default()
-    };
-    Case { cfg, t: 5.0 }
+    Case {
+        cfg: on_straight(&VehicleConfig::default(), 120.0 / 3.6),
+        t: 5.0,
+    }
 }
 
 impl Case {
