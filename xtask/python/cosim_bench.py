@@ -17,6 +17,9 @@ timed apart from the rest:
   one FMU (set inputs, doStep, get outputs through FMI Library, algorithm bookkeeping);
 * TrackIrregularity and TractionDrive alone at 10 ms with the archive's values: what the
   coupled system spends outside FlexiLoco, and so what 50x real time leaves for FlexiLoco;
+* FlexiLoco's evaluations and accepted steps per simulated second in the coupled system at
+  10 ms (its outputs solver.evaluations and solver.steps, from a run with an observer that
+  is not timed);
 * FlexiLoco alone on its own default experiment (the curve entry, 20 s) at 10 ms in
   libcosim beside the same in fmpy's simulate_fmu (reading realtime.py's five outputs), and
   each of the two importers' floor: LinearOscillator stepped the same way.
@@ -40,7 +43,7 @@ from libcosimpy.CosimSlave import CosimLocalSlave
 from fmpy import extract, simulate_fmu
 
 import realtime  # noqa: E402  (the script beside this one: the outputs fmpy records)
-from flexiloco import cosim, ssp
+from flexiloco import cosim, libcosim, ssp
 
 STOP = 20.0
 
@@ -116,6 +119,7 @@ def main(archive, loco, oscillator):
         print(f"        floor (LinearOscillator alone, same step) {w_floor:.3f} s, "
               f"{sim / w_floor:.0f}x: coupled system / floor = {w_sys / w_floor:.1f}, "
               f"FlexiLoco alone / floor = {w_alone / w_floor:.1f}")
+    work(archive)
     own_default_experiment(loco, oscillator)
     print(f"  the curve runs of `cargo xtask cosim` ({cosim.CURVE_STOP:.1f} s simulated):")
     for name, step, demand in [("coasting", 1e-2, 0.0), ("full demand", 1e-2, 1.0),
@@ -127,6 +131,21 @@ def main(archive, loco, oscillator):
             continue
         print(f"    {name}, {step * 1e3:g} ms: {walls[1]:.2f} s wall, "
               f"{(cosim.CURVE_STOP - step) / walls[1]:.1f}x real time")
+
+
+def work(archive, step=1e-2):
+    """Prints FlexiLoco's integration work per simulated second in the coupled system's
+    default experiment at `step` [s]: its outputs solver.evaluations and solver.steps at the
+    end of a run with an observer (not timed)."""
+    names = ["loco.solver.evaluations", "loco.solver.steps"]
+    try:
+        t, rec = libcosim.Execution(archive, step).record(STOP, names)
+    except Exception as e:  # a failed run has no counts; the timing above says why
+        print(f"  FlexiLoco's work in the coupled system: not measured ({e})")
+        return
+    evaluations, steps = (rec[n][-1] / t[-1] for n in names)
+    print(f"  FlexiLoco in the coupled system, {step * 1e3:.0f} ms: {evaluations:.0f} "
+          f"evaluations and {steps:.0f} accepted steps per simulated second")
 
 
 def own_default_experiment(loco, oscillator, step=1e-2):

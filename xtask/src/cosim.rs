@@ -16,7 +16,8 @@ use crate::{env, fmu, ssp, Result};
 ///
 /// With --bench: the real-time factor of the coupled system in libcosim on one core at 10 ms
 /// and 1 ms communication steps, beside libcosim's own cost per step on the trivial
-/// LinearOscillator FMU (xtask/python/cosim_bench.py).
+/// LinearOscillator FMU, and FlexiLoco's evaluations and steps per simulated second in it
+/// (xtask/python/cosim_bench.py).
 ///
 /// With --accuracy: the wheel forces of the system against FlexiLoco with the same
 /// irregularity inside, for communication steps of 0.5 … 10 ms, both masters (libcosim, the
