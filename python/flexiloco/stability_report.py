@@ -493,13 +493,12 @@ def modes_section(results, linear):
         f" | {_fmt(results[v]['persisting_kmh'])} |"
         for v in st.VARIANTS)
     crit = {v: results[v]["critical_sumY_kmh"] for v in st.VARIANTS}
+    verdict = (f"the non-linear critical speed by the ΣY criterion: with pads "
+               f"{_by(results['pads'], 'critical_sumY_kmh')}, without "
+               f"{_by(results['nopads'], 'critical_sumY_kmh')}")
     if crit["pads"] is not None and crit["nopads"] is not None:
-        verdict = (f"by the ΣY criterion {crit['pads']:.0f} km/h with pads and "
-                   f"{crit['nopads']:.0f} km/h without")
-    else:
-        verdict = "the non-linear descent finds no critical speed by the ΣY criterion for " + (
-            "either variant" if crit["pads"] is None and crit["nopads"] is None
-            else "one variant")
+        verdict += (", lower with pads" if crit["pads"] < crit["nopads"]
+                    else ", not lower with pads")
     return f"""{MODES_SECTION}
 
 From `cargo xtask stability` (stability.md: criteria, method, every step):
@@ -509,7 +508,7 @@ From `cargo xtask stability` (stability.md: criteria, method, every step):
 {rows}
 
 The paper (§4, §5): with the tilting pads the critical speed is (significantly) lower than
-without. Here {verdict}; stability.md, "Comparison with the paper", explains it.
+without. Here {verdict}. stability.md, "Comparison with the paper", explains it.
 """
 
 

@@ -231,4 +231,5 @@ def test_report_puts_the_linear_critical_speed_beside_the_non_linear_one(tmp_pat
     assert "Not run." not in modes and modes.endswith("## The critical mode\n\nNone.\n")
     assert ("| pads | none up to 350 km/h | 338 km/h (10.11 Hz, `bogie lateral`) | 300 km/h | "
             "300 km/h | 280 km/h |") in modes, modes
-    assert "by the ΣY criterion 300 km/h with pads and 300 km/h without" in modes
+    assert ("the non-linear critical speed by the ΣY criterion: with pads 300 km/h, without "
+            "300 km/h, not lower with pads.") in modes
