@@ -87,6 +87,19 @@ fn set(text: &str) -> std::result::Result<(String, f64), String> {
     Ok((name, value))
 }
 
+/// The `--set` names besides the VehicleParams ones.
+const OTHER_NAMES: [&str; 3] = ["pad.gamma", "pad.gamma3", "friction"];
+
+/// Whether `name` is a parameter the modal analysis takes by `--set`.
+pub fn knows(name: &str) -> bool {
+    OTHER_NAMES.contains(&name)
+        || VehicleConfig::default()
+            .params
+            .entries()
+            .iter()
+            .any(|(info, _)| info.name == name)
+}
+
 /// Applies one `--set` to a configuration; the error names the parameter.
 pub fn apply(cfg: &mut VehicleConfig, name: &str, value: f64) -> std::result::Result<(), String> {
     let pad = &mut cfg.secondary.pad;
@@ -304,5 +317,8 @@ mod tests {
         let mut cfg = VehicleConfig::default();
         apply(&mut cfg, "pad.gamma", 1e4).unwrap();
         assert_eq!(cfg.secondary.pad.gamma, 1e4);
+        // The names `cargo xtask stability` passes on to the modal analysis.
+        assert!(knows("yawDamper.series") && knows("pad.gamma") && knows("friction"));
+        assert!(!knows("solver.relTolerance") && !knows("nonsense"));
     }
 }

@@ -10,7 +10,6 @@ use crate::{env, fmu, modes, Result};
 use flexiloco::contact::conicity::pair_conicity;
 use flexiloco::contact::WheelRailSetup;
 use flexiloco::vehicle::modes::WheelsetCarrier;
-use flexiloco::vehicle::VehicleConfig;
 
 /// The critical speed on straight track with and without pads, through the FlexiLoco FMU.
 ///
@@ -134,12 +133,16 @@ const LINEAR: [Linear; 3] = [
     },
 ];
 
-/// Runs the [`LINEAR`] analyses with the `sets` the modal analysis has; returns the
-/// `--contact B0,R0` option of the centred contact with those values.
+/// Runs the [`LINEAR`] analyses with the `sets` the modal analysis has (a value it refuses is
+/// an error); returns the `--contact B0,R0` option of the centred contact with those values.
 fn linear_analyses(sets: &[(String, f64)]) -> Result<Vec<String>> {
-    let (vehicle, fmu_only): (Vec<_>, Vec<_>) = sets.iter().cloned().partition(|(name, value)| {
-        modes::apply(&mut VehicleConfig::default(), name, *value).is_ok()
-    });
+    let (vehicle, fmu_only): (Vec<_>, Vec<_>) = sets
+        .iter()
+        .cloned()
+        .partition(|(name, _)| modes::knows(name));
+    if let Err(e) = modes::variant(true, &vehicle) {
+        crate::refuse("stability", e)
+    }
     for (name, _) in &fmu_only {
         println!("--set {name}: not a parameter of the modal analysis; the linear analyses run without it");
     }
