@@ -158,13 +158,20 @@ fn conical_wheel(slope: f64) -> PathBuf {
 
 #[test]
 fn hunting_on_a_cone_grows_and_decays_at_the_eigenvalues_rate() {
+    let profile = conical_wheel(0.25);
     let cfg = VehicleConfig {
         contact: flexiloco::contact::WheelRailSetup {
-            wheel: WheelSource::File(conical_wheel(0.25)),
+            wheel: WheelSource::File(profile.clone()),
             ..VehicleConfig::default().contact
         },
         ..VehicleConfig::default()
     };
+    let flange = cfg
+        .contact
+        .build()
+        .unwrap()
+        .flange_contact_onset(5e-5)
+        .unwrap();
     let amplitude = 1e-3;
     let an = ModalAnalysis::new(&cfg, amplitude).unwrap();
     // The cone's conicity is the same at every amplitude.
@@ -195,8 +202,8 @@ fn hunting_on_a_cone_grows_and_decays_at_the_eigenvalues_rate() {
             l.re,
             frequency(l)
         );
-        // Clear of the flange (its contact begins near 6 mm).
-        assert!(range[1] < 3e-3, "{range:?}");
+        // Well clear of the flange contact.
+        assert!(range[1] < 0.5 * flange, "{range:?} against {flange}");
         assert!((sigma / l.re - 1.0).abs() < 0.2, "{sigma} vs {}", l.re);
         assert!(
             (f / frequency(l) - 1.0).abs() < 0.02,
@@ -204,6 +211,7 @@ fn hunting_on_a_cone_grows_and_decays_at_the_eigenvalues_rate() {
             frequency(l)
         );
     }
+    std::fs::remove_file(&profile).unwrap();
 }
 
 #[test]
