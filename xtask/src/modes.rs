@@ -87,27 +87,27 @@ fn set(text: &str) -> std::result::Result<(String, f64), String> {
     Ok((name, value))
 }
 
-/// The `--set` names besides the VehicleParams ones.
-const OTHER_NAMES: [&str; 3] = ["pad.gamma", "pad.gamma3", "friction"];
+/// The value of one of the `--set` names besides the VehicleParams ones in `cfg`.
+fn other<'a>(cfg: &'a mut VehicleConfig, name: &str) -> Option<&'a mut f64> {
+    match name {
+        "pad.gamma" => Some(&mut cfg.secondary.pad.gamma),
+        "pad.gamma3" => Some(&mut cfg.secondary.pad.gamma3),
+        "friction" => Some(&mut cfg.contact.friction),
+        _ => None,
+    }
+}
 
 /// Whether `name` is a parameter the modal analysis takes by `--set`.
 pub fn knows(name: &str) -> bool {
-    OTHER_NAMES.contains(&name)
-        || VehicleConfig::default()
-            .params
-            .entries()
-            .iter()
-            .any(|(info, _)| info.name == name)
+    let mut cfg = VehicleConfig::default();
+    other(&mut cfg, name).is_some() || cfg.params.entries().iter().any(|(i, _)| i.name == name)
 }
 
 /// Applies one `--set` to a configuration; the error names the parameter.
 pub fn apply(cfg: &mut VehicleConfig, name: &str, value: f64) -> std::result::Result<(), String> {
-    let pad = &mut cfg.secondary.pad;
-    match name {
-        "pad.gamma" => pad.gamma = value,
-        "pad.gamma3" => pad.gamma3 = value,
-        "friction" => cfg.contact.friction = value,
-        _ => return cfg.params.set(name, value).map_err(|e| e.to_string()),
+    match other(cfg, name) {
+        Some(slot) => *slot = value,
+        None => return cfg.params.set(name, value).map_err(|e| e.to_string()),
     }
     Ok(())
 }

@@ -114,6 +114,7 @@ fn self_costs(out: &Path) -> Result<BTreeMap<(String, &'static str), f64>> {
 /// `(file, part) → instructions` from callgrind_annotate's lines `  1,234 ( 0.10%)
 /// file:function [object]`, summed over the functions of a file in the same part ([`part`]).
 fn parse(text: &str) -> BTreeMap<(String, &'static str), f64> {
+    let root = env::root().display().to_string() + "/";
     let mut costs = BTreeMap::new();
     for line in text.lines() {
         let Some((count, rest)) = line.trim_start().split_once(' ') else {
@@ -129,7 +130,7 @@ fn parse(text: &str) -> BTreeMap<(String, &'static str), f64> {
             continue;
         }
         let (file, function) = place.split_once(':').unwrap_or((place, ""));
-        let file = short(file);
+        let file = short(file, &root);
         let part = part(&file, function);
         *costs.entry((file, part)).or_default() += count;
     }
@@ -139,8 +140,8 @@ fn parse(text: &str) -> BTreeMap<(String, &'static str), f64> {
 /// A source file's name as listed: relative to the repository, the Rust library's
 /// (`library/…`), a dependency's (`crate-version/…`), or libm's and libc's own (`math/…`,
 /// `string/…`).
-fn short(file: &str) -> String {
-    let root = env::root().display().to_string() + "/";
+/// `root` is the repository's path with a trailing `/`.
+fn short(file: &str, root: &str) -> String {
     if let Some(k) = file.find("/library/").filter(|_| file.contains("/rustc/")) {
         return file[k + 1..].to_string();
     }
@@ -154,7 +155,7 @@ fn short(file: &str) -> String {
             return format!("{libc}/{name}");
         }
     }
-    file.strip_prefix(&root).unwrap_or(file).to_string()
+    file.strip_prefix(root).unwrap_or(file).to_string()
 }
 
 /// The part of the workload `function`'s instructions in `file` belong to: a file of the
@@ -215,15 +216,16 @@ mod tests {
         let libm = part("math/s_sin.c", "__sincos_fma");
         assert_eq!(c[&("math/s_sin.c".to_string(), libm)], 39_102_341.0);
         assert_eq!(libm, "libm (sin, cos, tan, atan, exp)");
+        let root = "/work/repo/";
         assert_eq!(
             short(
-                "/root/.cargo/registry/src/index.crates.io-1949/nalgebra-0.34.2/src/base/matrix.rs"
+                "/root/.cargo/registry/src/index.crates.io-1949/nalgebra-0.34.2/src/base/matrix.rs",
+                root
             ),
             "nalgebra-0.34.2/src/base/matrix.rs"
         );
-        let root = env::root().join("src/vehicle/dynamics.rs");
         assert_eq!(
-            short(&root.display().to_string()),
+            short("/work/repo/src/vehicle/dynamics.rs", root),
             "src/vehicle/dynamics.rs"
         );
     }

@@ -140,9 +140,7 @@ fn linear_analyses(sets: &[(String, f64)]) -> Result<Vec<String>> {
         .iter()
         .cloned()
         .partition(|(name, _)| modes::knows(name));
-    if let Err(e) = modes::variant(true, &vehicle) {
-        crate::refuse("stability", e)
-    }
+    let cfg = modes::variant(true, &vehicle).unwrap_or_else(|e| crate::refuse("stability", e));
     for (name, _) in &fmu_only {
         println!("--set {name}: not a parameter of the modal analysis; the linear analyses run without it");
     }
@@ -156,7 +154,6 @@ fn linear_analyses(sets: &[(String, f64)]) -> Result<Vec<String>> {
             out: Some(env::root().join("target/study").join(l.folder)),
         })?;
     }
-    let cfg = modes::variant(true, &vehicle)?;
     let (b0, r0) = WheelsetCarrier::free_wheelset(&cfg, 10.0)
         .and_then(|w| w.contact_geometry())
         .map_err(|e| format!("the centred contact: {e}"))?;
