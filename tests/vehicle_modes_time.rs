@@ -189,13 +189,14 @@ fn hunting_on_a_cone_grows_and_decays_at_the_eigenvalues_rate() {
         .unwrap()
         .expect("a linear critical speed below 800 km/h");
     let hunting = least_damped_mode(&an, 1.2 * critical);
+    let lambda = cone(amplitude);
     for (factor, start) in [(1.2, 0.75e-3), (0.8, 1.3e-3)] {
         let v = factor * critical;
         let (mode, run) = mode_and_run(&an, &cfg, v, &hunting, start);
         let (l, sigma, f, range) = (mode.eigenvalue, run.sigma, run.frequency, run.range);
         println!(
             "cone (λe {:.3}), critical {:.1} km/h; at {:.1} km/h {}: linear σ {:.3} /s at {:.3} Hz, time domain σ {sigma:.3} /s at {f:.3} Hz",
-            cone(amplitude),
+            lambda,
             critical * 3.6,
             v * 3.6,
             mode.label,
