@@ -113,10 +113,16 @@ def test_shipped_table_matches_physics(slave, suspension_fmu):
 
 def test_four_threads_each_with_its_own_instance(suspension_fmu):
     results, errors = {}, []
+    # fmpy changes the process's working directory while it loads an FMU's library and
+    # changes it back after: threads loading at once can leave it in another's extraction
+    # folder, which is deleted later. Loading and instantiating take turns; initialising,
+    # stepping and freeing run concurrently.
+    loading = threading.Lock()
 
     def run(k):
         try:
-            s = Slave(suspension_fmu, f"thread{k}")
+            with loading:
+                s = Slave(suspension_fmu, f"thread{k}")
             s.start()
             yaw, gamma = s.vr["bogie.yaw"], s.vr["bogie.Mz"]
             t = 0.0
