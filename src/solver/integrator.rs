@@ -94,8 +94,8 @@ pub struct SolverState {
     /// Whether the system was changed since the last `advance_to`.
     pub system_changed: bool,
     /// [`Method::Auto`]: whether the implicit member is in use, the stiffness estimate
-    /// \[1/s\], the consecutive steps for a switch, and the implicit member's step memory
-    /// \[s\] (see [`crate::solver`], "Automatic choice"); `None` for the other methods.
+    /// \[1/s\], the consecutive steps for a switch, the implicit member's step memory \[s\]
+    /// and its record of tries (see [`crate::solver`], "Automatic choice"); `None` for the other methods.
     pub auto: Option<AutoState>,
 }
 
@@ -110,6 +110,13 @@ pub struct AutoState {
     pub votes: u64,
     /// The step \[s\] ROS34PW2 is expected to take (0: not known).
     pub implicit_step: f64,
+    /// Whether the implicit member, in its current spell, has taken a step twice as long as
+    /// the explicit pair takes where it is the cheaper (`h·ρ ≥ 6`).
+    pub paid: bool,
+    /// Consecutive spells of the implicit member that ended without such a step: each
+    /// halves the growth of the expected implicit step per probe (up to a limit), so that
+    /// tries on a motion that keeps the steps short become rarer.
+    pub failed_tries: u64,
 }
 
 /// The method's coefficients (one per integrator, copied into each Rosenbrock attempt: the

@@ -22,7 +22,7 @@ const LINEAR: usize = 4;
 /// Dense-output numbers before the automatic choice.
 const DENSE: usize = 4;
 /// Numbers of the automatic method choice, before the previous step's vectors.
-const AUTO: usize = 5;
+const AUTO: usize = 7;
 
 /// Writes `s` into `out` (cleared first; no allocation once `out` has grown to size).
 pub fn flatten(s: &Snapshot, out: &mut Vec<f64>) {
@@ -64,6 +64,8 @@ pub fn flatten(s: &Snapshot, out: &mut Vec<f64>) {
         a.stiffness,
         a.votes as f64,
         a.implicit_step,
+        f64::from(u8::from(a.paid)),
+        a.failed_tries as f64,
     ]);
     if sv.previous.is_empty() {
         out.resize(out.len() + 2 * sv.y.len(), 0.0);
@@ -105,6 +107,8 @@ pub fn unflatten(x: &[f64], states: usize) -> Result<Snapshot, String> {
             stiffness: x[at + 2],
             votes: count(at + 3, "automatic-method votes")?,
             implicit_step: x[at + 4],
+            paid: flag(at + 5, "implicit-spell-paid")?,
+            failed_tries: count(at + 6, "automatic-method failed tries")?,
         })
     } else {
         None
@@ -191,6 +195,8 @@ mod tests {
                     stiffness: 1500.0,
                     votes: 3,
                     implicit_step: 5e-4,
+                    paid: true,
+                    failed_tries: 2,
                 }),
             },
             inputs: Inputs {

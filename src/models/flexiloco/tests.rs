@@ -100,26 +100,36 @@ fn an_enumeration_value_that_is_no_item_is_refused_by_name() {
     }
 }
 
-#[test]
-fn the_rails_a_wheel_sees_are_track_irregularitys_outputs_at_the_same_s() {
-    use crate::models::track_irregularity as ti;
+/// The locomotive of the default values with `reals` set, on the synthetic irregularity of
+/// `seed`, and its start distance \[m\].
+fn on_synthetic_irregularity(seed: i32, reals: &[(&str, f64)]) -> (Locomotive, f64) {
     let vars = description::variables();
     let mut values = Values::start(&vars);
     values.integer[at(&vars, "irregularity.source")] = 2; // synthetic
-    values.integer[at(&vars, "irregularity.seed")] = 7;
+    values.integer[at(&vars, "irregularity.seed")] = seed;
+    for &(name, v) in reals {
+        values.real[at(&vars, name)] = v;
+    }
     let p = Named::new(&vars, &values);
     let mut loco = Locomotive::new(config(&values).unwrap()).unwrap();
     let start = p.real("track.startDistance").unwrap();
-    let offsets = loco.wheelset_positions();
     let track = irregularity::build(
         &p,
         "irregularity.",
         SourceKind::Synthetic,
-        offsets,
+        loco.wheelset_positions(),
         start,
         &Resources(None),
     );
     loco.rails_along_mut().irregularity = Some(track.unwrap());
+    (loco, start)
+}
+
+#[test]
+fn the_rails_a_wheel_sees_are_track_irregularitys_outputs_at_the_same_s() {
+    use crate::models::track_irregularity as ti;
+    let (mut loco, start) = on_synthetic_irregularity(7, &[]);
+    let offsets = loco.wheelset_positions();
     // TrackIrregularity with the same seed, its run-in from the same start.
     let tvars = ti::description::variables();
     let mut tv = Values::start(&tvars);
@@ -144,4 +154,32 @@ fn the_rails_a_wheel_sees_are_track_irregularitys_outputs_at_the_same_s() {
     // Past the run-in the rails are millimetres off the designed track.
     let (r, _) = loco.rails_along_mut().at(0, start + 250.0).unwrap();
     assert!(r.dy[0].abs() > 1e-5 && r.dy[0].abs() < 0.02, "{:?}", r);
+}
+
+/// On the rough straight (synthetic ERRI B176 high, 120 km/h) the explicit member runs at its
+/// stability bound and the implicit one, when tried, keeps the steps as short: each failed
+/// try halves the growth of its expected step, so the gaps between tries (a try evaluates a
+/// Jacobian) grow. Without that they would stay about the same.
+#[test]
+fn tries_of_the_implicit_member_on_rough_track_become_rarer() {
+    let reals = [
+        ("v", 120.0 / 3.6),
+        ("track.straightLength", 1120.0),
+        ("track.startDistance", 20.0),
+    ];
+    let (mut loco, _) = on_synthetic_irregularity(1, &reals);
+    let mut tries = Vec::new();
+    for k in 1..=8 {
+        let st = loco.advance_to(f64::from(k)).unwrap();
+        if k > 1 && st.jacobian_evaluations > 0 {
+            tries.push(k);
+        }
+    }
+    let auto = loco.save().solver.auto.unwrap();
+    assert!(!auto.implicit && auto.failed_tries >= 3, "{auto:?}");
+    let gaps: Vec<_> = tries.windows(2).map(|w| w[1] - w[0]).collect();
+    assert!(
+        gaps.len() >= 2 && gaps[gaps.len() - 1] >= 2 * gaps[0],
+        "tries in the seconds ending at {tries:?}"
+    );
 }

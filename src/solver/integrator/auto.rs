@@ -19,7 +19,13 @@
 //!   about two explicit ones: four evaluations and four solves against three evaluations).
 //!   Its expected step is the one it took when it was left, grown by 3 % per probe that finds
 //!   the explicit step bound (doubling in 240 steps), so that a motion that has become smooth
-//!   is tried implicitly again; where it has not, such a try costs about 20 implicit steps.
+//!   is tried implicitly again, each try from a Jacobian evaluated afresh. Where it has not,
+//!   a try costs that Jacobian and about 20 implicit steps with their factorisations (on
+//!   irregular track, where the motion keeps the steps short, about a tenth of the work when
+//!   tried every 240 steps). A spell of the implicit member that ends without a step of
+//!   `h·ρ ≥ 6` (twice what the explicit pair takes where it is the cheaper) is a failed try:
+//!   each in a row halves the growth for the next, down to 1/64 of it after six (doubling in
+//!   about 15 000 steps); a spell with such a step restores it.
 
 use super::{AutoState, Integrator, Scheme, Source};
 use crate::solver::rosenbrock::ROS34PW2;
@@ -41,6 +47,8 @@ const IMPLICIT_WORTH: f64 = 2.0;
 const PROBE_EVERY: u64 = 10;
 /// Growth of the expected implicit step per probe that finds the explicit step bound.
 const MEMORY_GROWTH: f64 = 1.03;
+/// Failed tries in a row after which the growth is not halved further (1/64 of it).
+const MAX_BACKOFF: u64 = 6;
 /// Power iterations before and while measuring the growth rate.
 const WARM_UP: usize = 10;
 const MEASURE: usize = 10;
@@ -50,6 +58,8 @@ impl AutoState {
     pub(super) fn start() -> Self {
         AutoState {
             implicit: true,
+            // The start is not a try.
+            paid: true,
             ..AutoState::default()
         }
     }
@@ -154,11 +164,14 @@ impl<S: OdeSystem> Integrator<S> {
         if auto.implicit {
             let cheaper = auto.stiffness > 0.0 && h * auto.stiffness < EXPLICIT_CHEAPER;
             auto.votes = if cheaper { auto.votes + 1 } else { 0 };
+            auto.paid |= h * auto.stiffness >= IMPLICIT_WORTH * EXPLICIT_CHEAPER;
             if auto.votes >= TO_EXPLICIT {
                 *auto = AutoState {
                     implicit: false,
                     votes: 0,
                     implicit_step: h,
+                    paid: false,
+                    failed_tries: if auto.paid { 0 } else { auto.failed_tries + 1 },
                     ..*auto
                 };
                 self.apply_member();
@@ -170,13 +183,16 @@ impl<S: OdeSystem> Integrator<S> {
             let bound = h * rho > EXPLICIT_BOUND;
             if bound {
                 auto.stiffness = rho;
-                auto.implicit_step *= MEMORY_GROWTH;
+                let halvings = auto.failed_tries.min(MAX_BACKOFF) as i32;
+                auto.implicit_step *= MEMORY_GROWTH.powf(0.5_f64.powi(halvings));
             }
             let worth = auto.implicit_step == 0.0 || auto.implicit_step > IMPLICIT_WORTH * h;
             auto.votes = if bound && worth { auto.votes + 1 } else { 0 };
             if auto.votes >= TO_IMPLICIT {
                 auto.implicit = true;
                 auto.votes = 0;
+                // The Jacobian kept from the last implicit spell is of an earlier state.
+                self.linear.invalidate();
                 self.apply_member();
             }
         }
