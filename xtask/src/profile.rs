@@ -1,5 +1,7 @@
-//! `cargo xtask profile`: instructions per evaluation of the equations of motion ([`Args`]
-//! describes it).
+//! `cargo xtask profile`: instructions per evaluation of the equations of motion, or per
+//! communication step of the coupled system ([`Args`] describes it).
+
+mod coupled;
 
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -18,13 +20,23 @@ use crate::{env, Result};
 /// files with the most. Instruction counts do not depend on
 /// the machine's load, as times do; compare two commits by running it at each. Needs
 /// valgrind (Debian: apt-get install valgrind).
+///
+/// With `--case coupled`: the coupled system's default experiment (the SSP archive of
+/// `cargo xtask ssp`, 1 km of rough straight at 120 km/h) in libcosim at 10 ms
+/// communication steps, run under callgrind to 0.01 s and to `--seconds`, the difference per
+/// communication step by shared object (the three FMUs, libcosim, libm, libc, Python) and,
+/// inside FlexiLoco, by part of the library and source file (xtask/python/cosim_profile.py).
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// Evaluations counted.
-    #[arg(long, value_name = "N", default_value_t = 20_000, value_parser = clap::value_parser!(u64).range(1..))]
-    pub evaluations: u64,
-    /// The state evaluated: `arc` (300 m curve, 80 km/h) or `straight` (120 km/h).
-    #[arg(long, value_name = "CASE", default_value = "arc", value_parser = ["arc", "straight"])]
+    /// Evaluations counted (`arc`, `straight`; default 20 000).
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..))]
+    pub evaluations: Option<u64>,
+    /// Simulated seconds counted (`coupled`; default 20).
+    #[arg(long, value_name = "S", value_parser = crate::options::positive)]
+    pub seconds: Option<f64>,
+    /// The workload: the state evaluated, `arc` (300 m curve, 80 km/h) or `straight`
+    /// (120 km/h), or `coupled` (the coupled system in libcosim).
+    #[arg(long, value_name = "CASE", default_value = "arc", value_parser = ["arc", "straight", "coupled"])]
     pub case: String,
     /// Source files listed.
     #[arg(long, value_name = "N", default_value_t = 15)]
@@ -35,15 +47,31 @@ pub fn run(a: Args) -> Result<()> {
     if Command::new("valgrind").arg("--version").output().is_err() {
         return Err("valgrind is not installed (Debian: apt-get install valgrind)".into());
     }
+    let coupled = a.case == "coupled";
+    if coupled && a.evaluations.is_some() {
+        return Err(
+            "--evaluations counts evaluations of a state; --case coupled counts --seconds".into(),
+        );
+    }
+    if !coupled && a.seconds.is_some() {
+        return Err(format!(
+            "--seconds belongs to --case coupled, not --case {}",
+            a.case
+        ));
+    }
+    if coupled {
+        return coupled::run(a.seconds.unwrap_or(20.0), a.top);
+    }
+    let evaluations = a.evaluations.unwrap_or(20_000);
     let dir = env::root().join("target/profile").join(&a.case);
     std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let mut costs = Vec::new();
-    for n in [0, a.evaluations] {
+    for n in [0, evaluations] {
         let out = dir.join(format!("callgrind.{n}"));
         callgrind(&out, &a.case, n)?;
         costs.push(self_costs(&out)?);
     }
-    let n = a.evaluations as f64;
+    let n = evaluations as f64;
     let (mut parts, mut files) = (BTreeMap::new(), BTreeMap::new());
     for (key, v) in &costs[1] {
         let per = (v - costs[0].get(key).copied().unwrap_or(0.0)) / n;
@@ -53,7 +81,7 @@ pub fn run(a: Args) -> Result<()> {
     let total: f64 = parts.values().sum();
     println!(
         "{total:.0} instructions per evaluation ({} evaluations counted, {})",
-        a.evaluations, a.case
+        evaluations, a.case
     );
     println!("\nby part:");
     for (p, v) in sorted(parts).into_iter().take_while(|(_, v)| *v >= 0.5) {
