@@ -47,30 +47,31 @@ impl Instance {
         })
     }
 
-    /// Checks a get or set call, then makes outputs current for a get.
-    fn prepare(
+    /// Checks a call's phase and that `vrs` and the values are as many.
+    fn check_call(
         &mut self,
         func: &str,
-        base: Base,
+        phases: &[Phase],
         vrs: &[u32],
         n: usize,
-        set: bool,
     ) -> Result<(), Status> {
-        self.guard(func, if set { allowed::SET } else { allowed::GET })?;
+        self.guard(func, phases)?;
         if vrs.len() != n {
             let msg = format!("{} value references but {n} values", vrs.len());
             return Err(self.fail(func, msg));
         }
+        Ok(())
+    }
+
+    /// Checks a get call, then makes the outputs it reads current.
+    fn prepare(&mut self, func: &str, base: Base, vrs: &[u32], n: usize) -> Result<(), Status> {
+        self.check_call(func, allowed::GET, vrs, n)?;
         for &vr in vrs {
-            let checked = self
-                .find(base, vr)
-                .and_then(|v| if set { self.settable(v) } else { Ok(()) });
-            if let Err(e) = checked {
+            if let Err(e) = self.find(base, vr) {
                 return Err(self.fail(func, e));
             }
         }
-        let live = matches!(self.phase, Phase::InitializationMode | Phase::StepComplete);
-        if !set && live {
+        if matches!(self.phase, Phase::InitializationMode | Phase::StepComplete) {
             if let Err(e) = self.refresh_for(base, vrs) {
                 return Err(self.fail(func, e));
             }
@@ -78,7 +79,8 @@ impl Instance {
         Ok(())
     }
 
-    /// Checks each value with `valid`, then writes them all and marks the outputs stale.
+    /// Checks each value reference (settable now) and value (with `valid`) in one pass, then
+    /// writes them all and marks the outputs stale; nothing is written if one is refused.
     fn write<T>(
         &mut self,
         func: &str,
@@ -88,20 +90,22 @@ impl Instance {
         valid: impl Fn(&Variable, &T) -> Result<(), String>,
         mut put: impl FnMut(&mut super::model::Values, usize, &T),
     ) -> Status {
-        if let Err(s) = self.prepare(func, base, vrs, vals.len(), true) {
+        if let Err(s) = self.check_call(func, allowed::SET, vrs, vals.len()) {
             return s;
-        }
-        for (&vr, x) in vrs.iter().zip(vals) {
-            let v = self.find(base, vr).expect("checked by prepare");
-            if let Err(e) = valid(v, x) {
-                let msg = format!("{:?}: {e}", v.name);
-                return self.fail(func, msg);
-            }
         }
         let mut parameter = false;
         for (&vr, x) in vrs.iter().zip(vals) {
-            let i = self.index[base as usize][vr as usize];
-            parameter |= self.table[i].causality == Causality::Parameter;
+            let checked = self.find(base, vr).and_then(|v| {
+                self.settable(v)?;
+                valid(v, x).map_err(|e| format!("{:?}: {e}", v.name))?;
+                Ok(v.causality == Causality::Parameter)
+            });
+            match checked {
+                Ok(p) => parameter |= p,
+                Err(e) => return self.fail(func, e),
+            }
+        }
+        for (&vr, x) in vrs.iter().zip(vals) {
             put(&mut self.values, vr as usize, x);
         }
         if parameter {
@@ -112,7 +116,7 @@ impl Instance {
     }
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
-        if let Err(s) = self.prepare("fmi2GetReal", Base::Real, vrs, out.len(), false) {
+        if let Err(s) = self.prepare("fmi2GetReal", Base::Real, vrs, out.len()) {
             return s;
         }
         for (o, &vr) in out.iter_mut().zip(vrs) {
@@ -122,7 +126,7 @@ impl Instance {
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
-        if let Err(s) = self.prepare("fmi2GetInteger", Base::Integer, vrs, out.len(), false) {
+        if let Err(s) = self.prepare("fmi2GetInteger", Base::Integer, vrs, out.len()) {
             return s;
         }
         for (o, &vr) in out.iter_mut().zip(vrs) {
@@ -132,7 +136,7 @@ impl Instance {
     }
 
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Status {
-        if let Err(s) = self.prepare("fmi2GetBoolean", Base::Boolean, vrs, out.len(), false) {
+        if let Err(s) = self.prepare("fmi2GetBoolean", Base::Boolean, vrs, out.len()) {
             return s;
         }
         for (o, &vr) in out.iter_mut().zip(vrs) {
@@ -143,7 +147,7 @@ impl Instance {
 
     /// The strings of `vrs`, in order.
     pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<&str>, Status> {
-        self.prepare("fmi2GetString", Base::String, vrs, vrs.len(), false)?;
+        self.prepare("fmi2GetString", Base::String, vrs, vrs.len())?;
         Ok(vrs
             .iter()
             .map(|&vr| self.values.string[vr as usize].as_str())
