@@ -2,9 +2,10 @@
 //! of the locomotive's equations of motion at one state, the fixed workload whose
 //! instructions `cargo xtask profile` counts: `arc` (default) the steady-curving state of
 //! `cargo bench --bench vehicle` (the 300 m arc at 80 km/h), `straight` the default vehicle
-//! at 120 km/h on straight track. One evaluation before them builds the contact table's nodes the state
-//! touches (they are searched on first use), so that N = 0 holds every one-off cost. Prints
-//! the sum of one derivative over the evaluations, so that none is optimised away.
+//! at 120 km/h on straight track. One evaluation before them builds the contact table's
+//! nodes the state touches (they are searched on first use), so that N = 0 holds every
+//! one-off cost. Prints the sum of one derivative over the evaluations, so that none is
+//! optimised away.
 
 #[path = "common/cases.rs"]
 mod cases;
@@ -51,12 +52,14 @@ fn main() -> ExitCode {
     let (cfg, t, y) = (&case.cfg, case.t, case.state());
     let mut model = Model::new(cfg).expect("the default vehicle builds");
     let mut dy = vec![0.0; STATES];
-    model.rhs(t, &y, &mut dy).expect("the arc state evaluates");
+    model
+        .rhs(t, &y, &mut dy)
+        .expect("the case's state evaluates");
     let mut sum = 0.0;
     for _ in 0..n {
         model
             .rhs(black_box(t), black_box(&y), &mut dy)
-            .expect("the arc state evaluates");
+            .expect("the case's state evaluates");
         sum += dy[0];
     }
     println!("{n} evaluations, Σ dy[0] = {sum}");
